@@ -12,6 +12,7 @@ from enum import Enum
 import numpy as np
 
 from gkdsl.net import Net
+from gkdsl.source import Span
 
 
 class Semantics(str, Enum):
@@ -36,3 +37,38 @@ class ReachabilityGraph:
     @property
     def edges(self) -> int:
         return int(self.src.shape[0])
+
+
+@dataclass(frozen=True, slots=True)
+class PlaceTest:
+    """One literal over a marking: place holds a token (positive) or holds none."""
+
+    place: str  # place id
+    positive: bool = True
+
+
+# A conjunction of place tests; the empty conjunction always holds.
+Condition = tuple[PlaceTest, ...]
+
+
+class PropertyKind(str, Enum):
+    SAFE = "safe"
+    BOUNDED = "bounded"  # with bound k
+    LIVE = "live"  # every transition L4-live
+    QUASI_LIVE = "quasi_live"  # every transition L1-live (fires somewhere)
+    DEADLOCK_FREE = "deadlock_free"  # no dead marking except terminal ones
+    REVERSIBLE = "reversible"
+    ALWAYS = "always"
+    NEVER = "never"
+    REACHABLE = "reachable"
+
+
+@dataclass(frozen=True, slots=True)
+class NetProperty:
+    """A property to check on the reachability graph, with where it was declared."""
+
+    name: str  # as the user wrote it, e.g. "never BallInGoal"
+    kind: PropertyKind
+    bound: int | None = None
+    condition: Condition | None = None
+    span: Span | None = None
