@@ -1,0 +1,148 @@
+"""The gkdsl command line: compile, check, analyze, simulate, sweep, learn, explain.
+
+Every failure a user can cause ends in a positioned diagnostic and exit status
+2, never a traceback: argparse errors are routed through the same renderer,
+with a caret under the offending argument.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import NoReturn
+
+from gkdsl import diagnostics
+from gkdsl.diagnostics import CODES, Diagnostic, GkError, SourceCache, render
+from gkdsl.emit import Format
+from gkdsl.source import Span
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+COMMAND_LINE = "<command line>"
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports through GK004 instead of its own usage error."""
+
+    argv: list[str] = []
+
+    def error(self, message: str) -> NoReturn:
+        raise GkError(_flag_diagnostic(message, self.argv))
+
+
+def _flag_diagnostic(message: str, argv: Sequence[str], culprit: str | None = None,
+                     code: str = "GK004") -> Diagnostic:
+    line = " ".join(["gkdsl", *argv])
+    culprit = culprit or next((a for a in argv if a and a in message), None)
+    column = line.find(culprit) + 1 if culprit else 0
+    span = None
+    if column > 0:
+        assert culprit is not None
+        span = Span(COMMAND_LINE, 1, column, 1, column + len(culprit))
+    return Diagnostic(code, message, span)
+
+
+def _formats(text: str) -> tuple[Format, ...]:
+    try:
+        return tuple(dict.fromkeys(Format(f.strip()) for f in text.split(",") if f.strip()))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"unknown format in '{text}'; choose from {', '.join(f.value for f in Format)}"
+        ) from None
+
+
+def _build_parser() -> _Parser:
+    p = _Parser(prog="gkdsl", description="Compile and analyse robot task Petri nets.")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    c = sub.add_parser("compile", help="compile a .gk spec to PNML (PIPE and ISO) and dot")
+    c.add_argument("spec", type=Path)
+    c.add_argument("-o", "--output", type=Path, default=Path("."), help="output directory")
+    c.add_argument("--root", help="task to build instead of the spec's root")
+    c.add_argument("--format", type=_formats, default=(Format.PIPE, Format.PNML),
+                   help="comma-separated: pipe, pnml, dot (default pipe,pnml)")
+    c.add_argument("--layers", action="store_true", help="also write each layer's net")
+    c.add_argument("--werror", action="store_true", help="treat warnings as errors")
+
+    e = sub.add_parser("explain", help="explain a diagnostic code")
+    e.add_argument("code", nargs="?")
+
+    from gkdsl import commands  # late: analysis commands pull in numpy and scipy
+    commands.add_analysis_commands(sub)
+    return p
+
+
+def _compile(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl.emit import render as render_net
+    from gkdsl.output import write_all
+    from gkdsl.pipeline import compile_spec
+
+    unit = compile_spec(args.spec, args.root, sources)
+    if _report_warnings(unit.warnings, sources, args.werror):
+        return EXIT_BAD_INPUT
+    assert unit.net is not None and unit.layers is not None
+    nets = [(unit.stem, unit.net)]
+    if args.layers:
+        nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", n) for n in unit.layers.all()]
+    files = {args.output / f"{stem}{fmt.suffix}": render_net(net, fmt)
+             for stem, net in nets for fmt in args.format}
+    write_all(files)
+    for path in files:
+        print(path)
+    return EXIT_OK
+
+
+def _report_warnings(warnings: Sequence[Diagnostic], sources: SourceCache, werror: bool) -> bool:
+    """Print warnings; True when --werror turns them into a failed build."""
+    for w in warnings:
+        print(render(w, sources), file=sys.stderr)
+    if werror and warnings:
+        print(f"gkdsl: {len(warnings)} warning(s) treated as errors (--werror)", file=sys.stderr)
+        return True
+    return False
+
+
+def _explain(args: argparse.Namespace, sources: SourceCache) -> int:
+    if args.code is None:
+        for c in CODES.values():
+            print(f"{c.code}  {c.severity.value:<7}  {c.title}")
+        return EXIT_OK
+    if args.code.upper() not in CODES:
+        raise GkError(_flag_diagnostic(f"unknown diagnostic code '{args.code}' "
+                                       "(`gkdsl explain` lists them)", _Parser.argv, args.code,
+                                       code="GK005"))
+    print(diagnostics.explain(args.code), end="")
+    return EXIT_OK
+
+
+HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {
+    "compile": _compile,
+    "explain": _explain,
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    sources = SourceCache()
+    sources.add(COMMAND_LINE, " ".join(["gkdsl", *args_list]))
+    _Parser.argv = args_list
+    try:
+        args = _build_parser().parse_args(args_list)
+        handler = HANDLERS.get(args.command)
+        if handler is None:
+            from gkdsl import commands
+            handler = commands.HANDLERS[args.command]
+        return handler(args, sources)
+    except GkError as exc:
+        diagnostics.emit(exc.diagnostics, sources)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("gkdsl: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return EXIT_OK
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,181 @@
+"""The resolved model: what a spec means, independent of how it was written.
+
+Produced by the resolve pass; every name is known to exist, every number is a
+positive float, literals point at declared predicates. Spans are kept so that
+the net's nodes can say where they came from.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gkdsl.source import Span
+
+
+@dataclass(frozen=True, slots=True)
+class Number:
+    value: float
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Literal:
+    predicate: str
+    positive: bool
+    span: Span
+
+    def __str__(self) -> str:
+        return self.predicate if self.positive else f"not {self.predicate}"
+
+    @property
+    def negated(self) -> Literal:
+        return Literal(self.predicate, not self.positive, self.span)
+
+
+Condition = tuple[Literal, ...]
+
+
+def describe(condition: Condition) -> str:
+    return ", ".join(str(lit) for lit in condition) if condition else "always"
+
+
+@dataclass(frozen=True, slots=True)
+class Predicate:
+    name: str
+    initial: bool
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Group:
+    """An exclusive group: exactly one member holds in every marking."""
+
+    name: str
+    members: tuple[str, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Event:
+    name: str
+    condition: Condition
+    effects: Condition
+    rate: Number
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Effect:
+    literal: Literal
+    rate: Number
+
+
+@dataclass(frozen=True, slots=True)
+class Action:
+    name: str
+    running: Condition
+    effects: tuple[Effect, ...]
+    span: Span
+
+    @property
+    def desired(self) -> Condition:
+        return tuple(e.literal for e in self.effects)
+
+
+@dataclass(frozen=True, slots=True)
+class RunAction:
+    action: str
+    until: Condition  # by default the action's desired effects
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class RunTask:
+    task: str
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Option:
+    name: str
+    weight: Number
+    body: tuple[Step, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Choice:
+    name: str
+    options: tuple[Option, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Arm:
+    guard: Condition
+    body: tuple[Step, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Branch:
+    arms: tuple[Arm, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Loop:
+    body: tuple[Step, ...]
+    until: Condition | None  # None: repeat forever
+    span: Span
+
+
+Step = RunAction | RunTask | Choice | Branch | Loop
+
+
+@dataclass(frozen=True, slots=True)
+class Task:
+    name: str
+    body: tuple[Step, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Check:
+    kind: str
+    bound: int | None
+    condition: Condition | None
+    text: str
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Reward:
+    value: float
+    condition: Condition
+    span: Span
+
+
+@dataclass(frozen=True)
+class Spec:
+    name: str
+    file: str
+    predicates: tuple[Predicate, ...]
+    groups: tuple[Group, ...]
+    events: tuple[Event, ...]
+    actions: tuple[Action, ...]
+    tasks: tuple[Task, ...]
+    root: str | None
+    root_span: Span | None
+    terminals: tuple[Condition, ...]
+    checks: tuple[Check, ...]
+    rewards: tuple[Reward, ...]
+
+    def task(self, name: str) -> Task:
+        return next(t for t in self.tasks if t.name == name)
+
+    def action(self, name: str) -> Action:
+        return next(a for a in self.actions if a.name == name)
+
+    def group_of(self, predicate: str) -> Group | None:
+        return next((g for g in self.groups if predicate in g.members), None)

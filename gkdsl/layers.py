@@ -1,0 +1,361 @@
+"""Pass 4: resolved spec -> one net per layer of the framework.
+
+- environment: predicate place pairs and one exponential transition per event;
+- action executor: ``action.A`` places and the exponential effect transitions
+  of every action the plan runs;
+- action coordinator: the plan of the root task, as immediate transitions that
+  start and stop actions, with weights at choice points; sub-tasks are macro
+  places expanded in place.
+
+docs/semantics.md states each rule with a picture. The nets share predicate
+and action places by label; :mod:`gkdsl.merge` fuses them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from gkdsl import ir
+from gkdsl.diagnostics import error
+from gkdsl.net import Kind, Layer, Net, Origin
+from gkdsl.netbuild import NetBuilder, predicate_id, predicate_label
+from gkdsl.resolve import called_actions
+
+
+@dataclass(frozen=True)
+class Layers:
+    root: str
+    environment: Net
+    executor: Net
+    coordinator: Net
+
+    def all(self) -> tuple[Net, Net, Net]:
+        return (self.environment, self.executor, self.coordinator)
+
+
+# -- predicates and literals --------------------------------------------------
+def _predicate_pair(b: NetBuilder, p: ir.Predicate) -> None:
+    origin = Origin(f"predicate {p.name}", p.span)
+    b.place(predicate_label(p.name, True), predicate_id(p.name, True), int(p.initial), origin)
+    b.place(predicate_label(p.name, False), predicate_id(p.name, False), int(not p.initial),
+            Origin(f"predicate not {p.name}", p.span))
+
+
+def _lit_place(b: NetBuilder, lit: ir.Literal) -> str:
+    label = predicate_label(lit.predicate, lit.positive)
+    return b.place(label, predicate_id(lit.predicate, lit.positive),
+                   b.initial_marking.get(label, 0),
+                   Origin(f"predicate {lit}", lit.span))
+
+
+@dataclass(frozen=True)
+class _Variant:
+    """One way a set of effects can fire: the tokens it moves, the places it tests."""
+
+    suffix: str
+    moves: tuple[tuple[ir.Literal, ir.Literal], ...]  # (from, to) literal places
+    note: str
+
+
+def effect_variants(spec: ir.Spec, condition: ir.Condition,
+                    effects: ir.Condition) -> list[_Variant]:
+    """Making a literal true moves the token from its opposite place.
+
+    Making a member of an exclusive group true also makes the member that
+    currently holds false. When the condition does not say which member that
+    is, the transition is split into one variant per possible member, so that
+    "exactly one of" is a P-invariant of the net.
+    """
+    base = tuple((lit.negated, lit) for lit in effects)
+    variants = [_Variant("", base, "")]
+    explicit_false = {lit.predicate for lit in effects if not lit.positive}
+    for lit in effects:
+        group = spec.group_of(lit.predicate)
+        if group is None or not lit.positive:
+            continue
+        if any(m in explicit_false for m in group.members if m != lit.predicate):
+            continue  # the effects already say which member stops holding
+        known = [c.predicate for c in condition
+                 if c.positive and c.predicate in group.members and c.predicate != lit.predicate]
+        excluded = {c.predicate for c in condition if not c.positive}
+        candidates = known or [m for m in group.members
+                               if m != lit.predicate and m not in excluded]
+        variants = [
+            _Variant(f"{v.suffix}.from_{m}" if len(candidates) > 1 else v.suffix,
+                     (*v.moves, (ir.Literal(m, True, lit.span), ir.Literal(m, False, lit.span))),
+                     f"{v.note} (from {m})" if len(candidates) > 1 else v.note)
+            for v in variants for m in candidates
+        ]
+    return variants
+
+
+def _fire(b: NetBuilder, tid: str, condition: ir.Condition, variant: _Variant,
+          extra_tests: Iterable[str] = ()) -> None:
+    """Arcs for testing a condition and moving tokens, without double-counting.
+
+    A literal both tested and moved is only moved: its token is consumed once.
+    """
+    sources = [_lit_place(b, src) for src, _ in variant.moves]
+    targets = [_lit_place(b, dst) for _, dst in variant.moves]
+    tests = [p for p in [*extra_tests, *(_lit_place(b, c) for c in condition)]
+             if p not in sources]
+    b.connect(tid, [*tests, *sources], [*tests, *targets])
+
+
+# -- environment layer --------------------------------------------------------
+def environment_layer(spec: ir.Spec) -> Net:
+    b = _builder(spec, "environment", Layer.ENVIRONMENT)
+    for p in spec.predicates:
+        _predicate_pair(b, p)
+    for event in spec.events:
+        for v in effect_variants(spec, event.condition, event.effects):
+            origin = Origin(f"environment event {event.name}{v.note}", event.span)
+            label = f"{event.name}{v.suffix}"
+            tid = b.transition(label, Kind.EXPONENTIAL, event.rate.value, origin)
+            _fire(b, tid, event.condition, v)
+    return b.build()
+
+
+# -- action executor layer ----------------------------------------------------
+def action_label(name: str) -> str:
+    return f"action.{name}"
+
+
+def executor_layer(spec: ir.Spec, actions: Iterable[str]) -> Net:
+    b = _builder(spec, "executor", Layer.EXECUTOR)
+    for name in actions:
+        action = spec.action(name)
+        running = b.place(action_label(name), action_label(name), 0,
+                          Origin(f"action {name} running", action.span))
+        for effect in action.effects:
+            lit = effect.literal
+            for v in effect_variants(spec, action.running, (lit,)):
+                label = f"{name}.{predicate_id(lit.predicate, lit.positive)}{v.suffix}"
+                origin = Origin(f"action {name} achieves {lit}{v.note}", effect.rate.span)
+                tid = b.transition(label, Kind.EXPONENTIAL, effect.rate.value, origin)
+                _fire(b, tid, action.running, v, extra_tests=[running])
+    return b.build()
+
+
+# -- action coordinator layer -------------------------------------------------
+class _Coordinator:
+    """Compiles a task tree into immediate transitions between control places."""
+
+    def __init__(self, spec: ir.Spec, b: NetBuilder) -> None:
+        self.spec = spec
+        self.b = b
+        self.instances: dict[str, int] = {}
+
+    def _prefix(self, task: str) -> str:
+        n = self.instances.get(task, 0) + 1
+        self.instances[task] = n
+        return task if n == 1 else f"{task}_{n}"
+
+    def _control(self, label: str, origin: Origin, initial: int = 0) -> str:
+        return self.b.place(self.b.fresh_label(label), None, initial, origin)
+
+    def _immediate(self, label: str, weight: float, origin: Origin, takes: list[str],
+                   gives: list[str], tests: ir.Condition = ()) -> str:
+        tid = self.b.transition(label, Kind.IMMEDIATE, weight, origin)
+        tested = [_lit_place(self.b, lit) for lit in tests]
+        self.b.connect(tid, [*takes, *tested], [*gives, *tested])
+        return tid
+
+    def root(self, name: str) -> None:
+        task = self.spec.task(name)
+        prefix = self._prefix(name)
+        status = self._status(task, initial=1)
+        begin = self._control(f"{prefix}.begin", Origin(f"task {name} begins", task.span), 1)
+        done = self.b.place("plan.done", "plan.done", 0,
+                            Origin(f"the plan {name} has finished", task.span))
+        self._body(task, prefix, begin, done, status)
+
+    def _status(self, task: ir.Task, initial: int = 0) -> str:
+        label = f"task.{task.name}"
+        return self.b.place(label, label, initial, Origin(f"task {task.name} active", task.span))
+
+    def _body(self, task: ir.Task, prefix: str, begin: str, exit_: str, status: str) -> None:
+        end = self._control(f"{prefix}.end", Origin(f"task {task.name} ends", task.span))
+        self._block(task.body, prefix, begin, end)
+        self._immediate(f"{prefix}.finish", 1.0, Origin(f"task {task.name} finishes", task.span),
+                        [end, status], [exit_])
+
+    def _block(self, steps: tuple[ir.Step, ...], prefix: str, entry: str, exit_: str) -> None:
+        here = entry
+        for i, step in enumerate(steps):
+            last = i == len(steps) - 1
+            after = exit_ if last else self._control(
+                f"{prefix}.after.{_step_name(step)}",
+                Origin(f"{prefix}: after {_describe_step(step)}", step.span))
+            self._step(step, prefix, here, after)
+            here = after
+
+    def _step(self, step: ir.Step, prefix: str, entry: str, exit_: str) -> None:
+        if isinstance(step, ir.RunAction):
+            self._run_action(step, prefix, entry, exit_)
+        elif isinstance(step, ir.RunTask):
+            self._run_task(step, prefix, entry, exit_)
+        elif isinstance(step, ir.Choice):
+            self._choice(step, prefix, entry, exit_)
+        elif isinstance(step, ir.Branch):
+            self._branch(step, prefix, entry, exit_)
+        else:
+            self._loop(step, prefix, entry, exit_)
+
+    def _run_action(self, step: ir.RunAction, prefix: str, entry: str, exit_: str) -> None:
+        action = self.b.place(action_label(step.action), action_label(step.action), 0,
+                              Origin(f"action {step.action} running", step.span))
+        running = self._control(f"{prefix}.{step.action}.running",
+                                Origin(f"{prefix} runs {step.action}", step.span))
+        self._immediate(f"{prefix}.start.{step.action}", 1.0,
+                        Origin(f"{prefix} starts {step.action}", step.span),
+                        [entry], [action, running])
+        until = ir.describe(step.until)
+        self._immediate(f"{prefix}.stop.{step.action}", 1.0,
+                        Origin(f"{prefix} stops {step.action} ({until} holds)", step.span),
+                        [action, running], [exit_], tests=step.until)
+
+    def _run_task(self, step: ir.RunTask, prefix: str, entry: str, exit_: str) -> None:
+        task = self.spec.task(step.task)
+        child = self._prefix(step.task)
+        status = self._status(task)
+        begin = self._control(f"{child}.begin", Origin(f"task {task.name} begins", step.span))
+        self._immediate(f"{prefix}.call.{child}", 1.0,
+                        Origin(f"{prefix} calls task {step.task}", step.span),
+                        [entry], [status, begin])
+        self._body(task, child, begin, exit_, status)
+
+    def _choice(self, step: ir.Choice, prefix: str, entry: str, exit_: str) -> None:
+        for opt in step.options:
+            start = self._control(f"{prefix}.{step.name}.{opt.name}.taken",
+                                  Origin(f"{prefix} took {opt.name} at {step.name}", opt.span))
+            origin = Origin(f"{prefix} chooses {opt.name} at choice point {step.name} "
+                            f"(weight {opt.weight.value:g})", opt.weight.span)
+            self._immediate(f"{prefix}.{step.name}.{opt.name}", opt.weight.value, origin,
+                            [entry], [start])
+            self._block(opt.body, prefix, start, exit_)
+
+    def _branch(self, step: ir.Branch, prefix: str, entry: str, exit_: str) -> None:
+        for arm in step.arms:
+            guard = ir.describe(arm.guard)
+            name = "_".join(str(lit).replace("not ", "NOT_") for lit in arm.guard)
+            start = self._control(f"{prefix}.when.{name}.held",
+                                  Origin(f"{prefix}: {guard} held", arm.span))
+            self._immediate(f"{prefix}.when.{name}", 1.0,
+                            Origin(f"{prefix} branches on {guard}", arm.span),
+                            [entry], [start], tests=arm.guard)
+            self._block(arm.body, prefix, start, exit_)
+
+    def _loop(self, step: ir.Loop, prefix: str, entry: str, exit_: str) -> None:
+        if step.until is None:
+            self._block(step.body, prefix, entry, entry)  # forever: the body ends where it began
+            return
+        check = self._control(f"{prefix}.loop", Origin(f"{prefix}: loop body done", step.span))
+        self._block(step.body, prefix, entry, check)
+        until = ir.describe(step.until)
+        self._immediate(f"{prefix}.loop.exit", 1.0,
+                        Origin(f"{prefix} leaves the loop ({until} holds)", step.span),
+                        [check], [exit_], tests=step.until)
+        for lit in step.until:  # not (a and b) = (not a) or (not b): one transition each
+            self._immediate(f"{prefix}.loop.again", 1.0,
+                            Origin(f"{prefix} repeats the loop ({lit.negated} holds)", step.span),
+                            [check], [entry], tests=(lit.negated,))
+
+
+def _step_name(step: ir.Step) -> str:
+    if isinstance(step, ir.RunAction):
+        return step.action
+    if isinstance(step, ir.RunTask):
+        return step.task
+    if isinstance(step, ir.Choice):
+        return step.name
+    return "branch" if isinstance(step, ir.Branch) else "loop"
+
+
+def _describe_step(step: ir.Step) -> str:
+    kinds = {ir.RunAction: "action", ir.RunTask: "task", ir.Choice: "choice point"}
+    return f"{kinds.get(type(step), '')} {_step_name(step)}".strip()
+
+
+def _prune_unreachable(net: Net) -> Net:
+    """Drop control places that can never be marked, and what needs them.
+
+    The steps after a `repeat` without `until` are never reached; leaving their
+    transitions in would only add dead transitions that no spec text could fix.
+    """
+    places, transitions, arcs = net.places, net.transitions, net.arcs
+    while True:
+        fed = {a.target for a in arcs} | {p.id for p in places if p.initial}
+        starved = {p.id for p in places
+                   if p.id not in fed and not p.label.startswith(("predicate.", "action."))}
+        dead = {a.target for a in arcs if a.source in starved}
+        if not starved and not dead:
+            return net.with_nodes(places, transitions, arcs)
+        transitions = tuple(t for t in transitions if t.id not in dead)
+        arcs = tuple(a for a in arcs if a.source not in dead | starved
+                     and a.target not in dead | starved)
+        places = tuple(p for p in places if p.id not in starved)
+
+
+def coordinator_layer(spec: ir.Spec, root: str) -> Net:
+    b = _builder(spec, "coordinator", Layer.COORDINATOR)
+    _Coordinator(spec, b).root(root)
+    return _prune_unreachable(b.build())
+
+
+def _builder(spec: ir.Spec, layer_name: str, layer: Layer) -> NetBuilder:
+    """A builder that knows every predicate place's initial marking.
+
+    Each layer marks the predicate places it uses exactly as the environment
+    does, so that the merge fuses them without a clash.
+    """
+    initial = {predicate_label(p.name, pos): int(p.initial == pos)
+               for p in spec.predicates for pos in (True, False)}
+    return NetBuilder(f"{spec.name}.{layer_name}", layer, initial_marking=initial)
+
+
+def _actions_of(spec: ir.Spec, root: str) -> list[str]:
+    """Actions the root's plan runs, in first-use order, sub-tasks expanded."""
+    seen: dict[str, None] = {}
+
+    def visit(task: str) -> None:
+        body = spec.task(task).body
+        for step in _walk(body):
+            if isinstance(step, ir.RunAction):
+                seen.setdefault(step.action, None)
+            elif isinstance(step, ir.RunTask):
+                visit(step.task)
+
+    visit(root)
+    return list(seen)
+
+
+def _walk(steps: tuple[ir.Step, ...]) -> Iterable[ir.Step]:
+    for step in steps:
+        yield step
+        if isinstance(step, ir.Choice):
+            for opt in step.options:
+                yield from _walk(opt.body)
+        elif isinstance(step, ir.Branch):
+            for arm in step.arms:
+                yield from _walk(arm.body)
+        elif isinstance(step, ir.Loop):
+            yield from _walk(step.body)
+
+
+def build_layers(spec: ir.Spec, root: str | None = None) -> Layers:
+    """The three layer nets of the plan rooted at ``root`` (default: the spec's)."""
+    chosen = root or spec.root
+    if chosen is None:
+        raise error("GK105", f"{spec.file} declares no root task; add `root TaskName` "
+                    "or pass --root")
+    if chosen not in {t.name for t in spec.tasks}:
+        known = ", ".join(t.name for t in spec.tasks) or "none"
+        raise error("GK104", f"unknown root task '{chosen}'",
+                    spec.root_span if root is None else None, f"tasks in the spec: {known}")
+    return Layers(chosen, environment_layer(spec), executor_layer(spec, _actions_of(spec, chosen)),
+                  coordinator_layer(spec, chosen))
+
+
+__all__ = ["Layers", "build_layers", "called_actions", "effect_variants"]

@@ -1,0 +1,35 @@
+"""Writing results: all files or none.
+
+Every output is rendered in memory first; then each is written to a temporary
+file beside its target and renamed over it. An error before the renames
+leaves every existing file untouched and creates none.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+
+from gkdsl.diagnostics import error
+
+
+def write_all(files: Mapping[Path, str]) -> None:
+    staged: list[tuple[str, Path]] = []
+    try:
+        for path, text in files.items():
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+            except OSError as exc:
+                raise error("GK001", f"cannot write {path}: {exc.strerror}") from None
+            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+                fh.write(text)
+            staged.append((tmp, path))
+        for tmp, path in staged:
+            os.replace(tmp, path)
+        staged.clear()
+    finally:
+        for tmp, _ in staged:
+            Path(tmp).unlink(missing_ok=True)
