@@ -9,17 +9,17 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from enum import Enum
+from enum import StrEnum
 from functools import cache
 from xml.sax.saxutils import escape, quoteattr
 
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
-from gkdsl.net import Layer, Net, Origin, Server, Transition
+from gkdsl.net import Layer, Net, Origin, Place, Server, Transition
 from gkdsl.netbuild import safe_id
 
 
-class Format(str, Enum):
+class Format(StrEnum):
     PIPE = "pipe"
     PNML = "pnml"
     DOT = "dot"
@@ -87,7 +87,8 @@ def _clusters(net: Net) -> list[tuple[str, list, list]]:  # type: ignore[type-ar
 
 
 def render(net: Net, fmt: Format) -> str:
-    if any(n.position is None for n in (*net.places, *net.transitions)):
+    nodes: tuple[Place | Transition, ...] = (*net.places, *net.transitions)
+    if any(n.position is None for n in nodes):
         raise ValueError("render needs a laid-out net (gkdsl.layout.layout)")
     if fmt is Format.DOT:
         return _env().get_template("net.dot.j2").render(net=net, clusters=_clusters(net))

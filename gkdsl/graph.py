@@ -7,7 +7,7 @@ edges are three parallel arrays. State 0 is the initial marking.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 import numpy as np
 
@@ -15,7 +15,7 @@ from gkdsl.net import Net
 from gkdsl.source import Span
 
 
-class Semantics(str, Enum):
+class Semantics(StrEnum):
     PT = "pt"  # every enabled transition may fire
     GSPN = "gspn"  # immediate transitions first, highest priority only
 
@@ -29,6 +29,11 @@ class ReachabilityGraph:
     dst: np.ndarray  # (edges,) int64 state index
     transition: np.ndarray  # (edges,) int32 index into net.transitions
     vanishing: np.ndarray  # (states,) bool: an immediate transition is enabled (GSPN)
+    # The BFS tree of gkdsl.statespace.build_graph (None for graphs built elsewhere):
+    # parent state and the transition fired from it, -1 for state 0. Following it back
+    # from a state gives a shortest firing sequence (gkdsl.statespace.shortest_path).
+    parent: np.ndarray | None = None  # (states,) int64
+    parent_transition: np.ndarray | None = None  # (states,) int32
 
     @property
     def states(self) -> int:
@@ -51,7 +56,7 @@ class PlaceTest:
 Condition = tuple[PlaceTest, ...]
 
 
-class PropertyKind(str, Enum):
+class PropertyKind(StrEnum):
     SAFE = "safe"
     BOUNDED = "bounded"  # with bound k
     LIVE = "live"  # every transition L4-live

@@ -8,6 +8,7 @@ the net's nodes can say where they came from.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 from gkdsl.source import Span
 
@@ -171,11 +172,24 @@ class Spec:
     checks: tuple[Check, ...]
     rewards: tuple[Reward, ...]
 
+    # Indexes, built once: the layer passes look names up per effect and step.
+    @cached_property
+    def _tasks(self) -> dict[str, Task]:
+        return {t.name: t for t in self.tasks}
+
+    @cached_property
+    def _actions(self) -> dict[str, Action]:
+        return {a.name: a for a in self.actions}
+
+    @cached_property
+    def _groups(self) -> dict[str, Group]:
+        return {m: g for g in self.groups for m in g.members}
+
     def task(self, name: str) -> Task:
-        return next(t for t in self.tasks if t.name == name)
+        return self._tasks[name]
 
     def action(self, name: str) -> Action:
-        return next(a for a in self.actions if a.name == name)
+        return self._actions[name]
 
     def group_of(self, predicate: str) -> Group | None:
-        return next((g for g in self.groups if predicate in g.members), None)
+        return self._groups.get(predicate)

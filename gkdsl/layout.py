@@ -8,7 +8,7 @@ overlap (tests pin a minimum spacing).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import replace
 
 from gkdsl.net import Layer, Net, Place, Transition
@@ -38,8 +38,9 @@ def layout(net: Net) -> Net:
                                          if t.layer is Layer.ENVIRONMENT])
     x = _actions(net, positions, x)
     x = _coordinator(net, positions, x)
-    _column_band(net, positions, x, [n for n in (*net.places, *net.transitions)
-                                     if n.id not in positions])
+    every: list[Place | Transition] = [*net.places, *net.transitions]
+    leftover = [n for n in every if n.id not in positions]
+    _column_band(net, positions, x, leftover)
     return net.with_nodes(
         places=tuple(replace(p, position=positions[p.id]) for p in net.places),
         transitions=tuple(replace(t, position=positions[t.id]) for t in net.transitions),
@@ -59,7 +60,7 @@ def _predicates(net: Net, pos: dict[str, tuple[float, float]], x0: float) -> flo
 
 
 def _column_band(net: Net, pos: dict[str, tuple[float, float]], x0: float,
-                 nodes: list[Place] | list[Transition] | list[Place | Transition]) -> float:
+                 nodes: Sequence[Place | Transition]) -> float:
     cells = list(_grid(x0, len(nodes), columns=2))
     for node, cell in zip(nodes, cells, strict=True):
         pos[node.id] = cell
@@ -88,8 +89,8 @@ def _actions(net: Net, pos: dict[str, tuple[float, float]], x0: float) -> float:
 
 def _coordinator(net: Net, pos: dict[str, tuple[float, float]], x0: float) -> float:
     """Task status places on top, then the plan's nodes column by column."""
-    nodes = [n for n in (*net.places, *net.transitions)
-             if n.id not in pos and n.layer is Layer.COORDINATOR
+    every: list[Place | Transition] = [*net.places, *net.transitions]
+    nodes = [n for n in every if n.id not in pos and n.layer is Layer.COORDINATOR
              and not n.label.startswith(("predicate.", "action."))]
     status = [n for n in nodes if n.label.startswith("task.")]
     rest = [n for n in nodes if not n.label.startswith("task.")]

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
-from enum import Enum
+from enum import StrEnum
 from functools import cached_property
 
 import numpy as np
@@ -18,21 +18,21 @@ import numpy as np
 from gkdsl.source import Span
 
 
-class Kind(str, Enum):
+class Kind(StrEnum):
     """Transition kinds of a GSPN."""
 
     IMMEDIATE = "immediate"
     EXPONENTIAL = "exponential"
 
 
-class Server(str, Enum):
+class Server(StrEnum):
     """How an exponential transition's rate scales with its enabling degree."""
 
     SINGLE = "single"
     INFINITE = "infinite"
 
 
-class Layer(str, Enum):
+class Layer(StrEnum):
     """The layers of the Costelha & Lima framework, plus nets read from files."""
 
     ENVIRONMENT = "environment"
@@ -114,8 +114,12 @@ class Net:
     def transition(self, transition_id: str) -> Transition:
         return self.transitions[self.transition_index[transition_id]]
 
+    @cached_property
+    def _place_by_label(self) -> dict[str, Place]:
+        return {p.label: p for p in self.places}
+
     def place_by_label(self, label: str) -> Place | None:
-        return next((p for p in self.places if p.label == label), None)
+        return self._place_by_label.get(label)
 
     # -- dense views for the analysers -------------------------------------
     @cached_property

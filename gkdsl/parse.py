@@ -201,7 +201,8 @@ class _ToAst(Transformer[Token, Any]):
 # -- syntax errors in words ---------------------------------------------------
 _WORDS = {
     "NAME": "a name", "NUMBER_LIKE": "a number", "STRING": "a quoted file name",
-    "BOOL": "true or false", "CHECK_PLAIN": "a property", "CHECK_COND": "always, never or reachable",
+    "BOOL": "true or false", "CHECK_PLAIN": "a property",
+    "CHECK_COND": "always, never or reachable",
     "$END": "the end of the file", "NOT": "'not'",
 }
 
@@ -236,8 +237,8 @@ def _syntax_error(file: str, exc: UnexpectedInput) -> Exception:
         return error("GK002", f"unexpected {found}" + _expected(exc.expected),
                      _token_span(file, tok))
     if isinstance(exc, UnexpectedCharacters):
-        return error("GK002", f"unexpected character {exc.char!r}" + _expected(exc.allowed),
-                     Span.point(file, line, column))
+        message = f"unexpected character {exc.char!r}" + _expected(exc.allowed)
+        return error("GK002", message, Span.point(file, line, column))
     if isinstance(exc, UnexpectedEOF):
         return error("GK002", "unexpected end of file" + _expected(set(exc.expected)),
                      Span.point(file, line, column))

@@ -229,11 +229,11 @@ def _effect_rates(scope: _Scope, a: ast.Action, desired: ir.Condition) -> tuple[
         given[key] = rate
     effects = []
     for lit in desired:
-        rate = given.get((lit.predicate, lit.positive))
-        if rate is None:
+        found = given.get((lit.predicate, lit.positive))
+        if found is None:
             scope.err("GK303", f"no rate for effect {lit} of action {a.name.text}", lit.span)
-            rate = ir.Number(1.0, lit.span)
-        effects.append(ir.Effect(lit, rate))
+            found = ir.Number(1.0, lit.span)
+        effects.append(ir.Effect(lit, found))
     return tuple(effects)
 
 

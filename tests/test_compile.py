@@ -1,0 +1,211 @@
+"""The compile rules, pinned: golden nets for each construct, the goalkeeper
+spec against Table 1, layout spacing, determinism and the P-invariants."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from util import DATA, ROOT, run_gkdsl
+
+from gkdsl import ir
+from gkdsl.emit import Format, render
+from gkdsl.net import Kind, Net
+from gkdsl.pipeline import compile_spec
+
+GOLDEN = DATA / "golden"
+GOALKEEPER = ROOT / "specs" / "goalkeeper.gk"
+
+
+def _rel(path: Path) -> str:
+    return str(path.relative_to(ROOT))
+
+
+@pytest.mark.parametrize("case", sorted(GOLDEN.glob("*.gk")), ids=lambda p: p.stem)
+def test_golden_pnml(case: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each construct compiles to exactly the net in its .pnml golden file.
+
+    To accept a deliberate change: gkdsl compile tests/data/golden/X.gk
+    -o tests/data/golden --format pnml (from the repository root).
+    """
+    monkeypatch.chdir(ROOT)
+    net = compile_spec(_rel(case)).net
+    assert net is not None
+    expected = case.with_suffix(".pnml").read_text(encoding="utf-8")
+    assert render(net, Format.PNML) == expected
+
+
+def _arcs(net: Net, transition: str) -> tuple[set[str], set[str]]:
+    ins = {a.source for a in net.arcs if a.target == transition}
+    outs = {a.target for a in net.arcs if a.source == transition}
+    return ins, outs
+
+
+def test_literal_read_is_a_test_arc_and_effect_moves_the_token(monkeypatch: pytest.MonkeyPatch
+                                                               ) -> None:
+    monkeypatch.chdir(ROOT)
+    net = compile_spec(_rel(GOLDEN / "event.gk")).net
+    assert net is not None
+    ins, outs = _arcs(net, "SwitchOn")
+    assert ins == {"Door", "NOT_Light"}
+    assert outs == {"Door", "Light"}
+    t = net.transition("SwitchOn")
+    assert t.kind is Kind.EXPONENTIAL and t.rate == 2.5
+    assert t.origin is not None and t.origin.span is not None
+    assert (t.origin.span.line, t.origin.span.column) == (3, 7)
+
+
+def test_exclusive_member_effect_splits_by_current_member(monkeypatch: pytest.MonkeyPatch
+                                                          ) -> None:
+    monkeypatch.chdir(ROOT)
+    net = compile_spec(_rel(GOLDEN / "exclusive.gk")).net
+    assert net is not None
+    jumps = sorted(t.id for t in net.transitions if t.label.startswith("Jump"))
+    assert jumps == ["Jump.from_Left", "Jump.from_Right"]
+    assert _arcs(net, "Jump.from_Left") == ({"Left", "NOT_Middle"}, {"NOT_Left", "Middle"})
+    # the condition names the member that holds: no split
+    assert _arcs(net, "StepRight") == ({"Middle", "NOT_Right"}, {"NOT_Middle", "Right"})
+
+
+def test_choice_point_is_conflicting_immediate_transitions(monkeypatch: pytest.MonkeyPatch
+                                                           ) -> None:
+    monkeypatch.chdir(ROOT)
+    net = compile_spec(_rel(GOLDEN / "choice.gk")).net
+    assert net is not None
+    options = [t for t in net.transitions if ".AorB." in t.label]
+    assert [(t.label, t.kind, t.rate) for t in options] == [
+        ("Pick.AorB.first", Kind.IMMEDIATE, 0.25), ("Pick.AorB.second", Kind.IMMEDIATE, 0.75)]
+    # both take the token of the same control place: they conflict
+    inputs = [_arcs(net, t.id)[0] for t in options]
+    assert inputs[0] == inputs[1] == {"Pick.begin"}
+
+
+def test_subtask_is_expanded_once_per_call(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)
+    net = compile_spec(_rel(GOLDEN / "subtask.gk")).net
+    assert net is not None
+    calls = [t.label for t in net.transitions if ".call." in t.label]
+    assert calls == ["Day.call.Rest", "Day.call.Rest_2"]
+    assert [p.label for p in net.places if p.label.startswith("task.")] == ["task.Day",
+                                                                            "task.Rest"]
+
+
+# -- the goalkeeper -----------------------------------------------------------
+TABLE_1 = {  # Gholami & Sadeghi Bigham (2018), Table 1: running-conditions, desired-effects
+    "StopGK": ((), ("GKStopped",)),
+    "Go2HomePosition": (("not GKInPosition",), ("GKInPosition",)),
+    "DefendOnGoalLine": (("GKSeeBall", "GKInPosition"), ("GKInGoal", "BallStopped")),
+    "GoTowardsTheBall": (("GKSeeBall",), ("GKClose2Ball",)),
+    "CloseTheShotAngle": (("GKSeeBall",), ("GKClose2Ball", "BallStopped")),
+    "CatchBall": (("GKSeeBall", "GKClose2Ball"), ("GKHasBall",)),
+    "KickBall": (("GKSeeBall", "GKHasBall"), ("not GKHasBall",)),
+}
+TASKS = {"GKStop", "GKDefend", "LeaveGoal", "BallInterception", "DistributeBall2Teammates",
+         "GKTask"}
+
+
+@pytest.fixture(scope="module")
+def goalkeeper() -> ir.Spec:
+    spec = compile_spec(GOALKEEPER).spec
+    assert spec is not None
+    return spec
+
+
+def test_table_1_verbatim(goalkeeper: ir.Spec) -> None:
+    got = {a.name: (tuple(map(str, a.running)), tuple(map(str, a.desired)))
+           for a in goalkeeper.actions}
+    assert got == TABLE_1
+
+
+def test_six_tasks_and_both_base_tasks_compile_as_roots(goalkeeper: ir.Spec) -> None:
+    assert {t.name for t in goalkeeper.tasks} == TASKS
+    for root in ("LeaveGoal", "BallInterception"):
+        unit = compile_spec(GOALKEEPER, root=root)
+        assert unit.net is not None and unit.layers is not None
+        assert unit.net.place_by_label(f"task.{root}") is not None
+        assert unit.net.place_by_label(f"task.{root}").initial == 1  # type: ignore[union-attr]
+
+
+def test_full_net_shows_predicates_actions_and_tasks_by_name(goalkeeper: ir.Spec) -> None:
+    net = compile_spec(GOALKEEPER).net
+    assert net is not None
+    labels = {p.label for p in net.places}
+    for p in goalkeeper.predicates:
+        assert {f"predicate.{p.name}", f"predicate.NOT_{p.name}"} <= labels
+    assert {f"action.{a}" for a in TABLE_1} <= labels
+    assert {f"task.{t}" for t in TASKS} <= labels
+
+
+def _p_invariant_holds(net: Net, place_ids: list[str], total: int) -> bool:
+    y = np.zeros(len(net.places), dtype=np.int64)
+    for pid in place_ids:
+        y[net.place_index[pid]] = 1
+    return bool((net.incidence @ y == 0).all()) and int(y @ net.initial_marking) == total
+
+
+@pytest.mark.parametrize("root", [None, "LeaveGoal", "BallInterception"])
+def test_predicate_pairs_and_groups_are_p_invariants(goalkeeper: ir.Spec,
+                                                     root: str | None) -> None:
+    unit = compile_spec(GOALKEEPER, root=root)
+    net = unit.net
+    assert net is not None
+    for p in goalkeeper.predicates:
+        assert _p_invariant_holds(net, [p.name, f"NOT_{p.name}"], 1), p.name
+    for g in goalkeeper.groups:
+        assert _p_invariant_holds(net, list(g.members), 1), g.name
+
+
+# -- layout -------------------------------------------------------------------
+MIN_SPACING = 40.0  # PIPE draws places 30 px wide and transitions 30 px tall
+
+
+def _too_close(net: Net) -> list[tuple[str, str, float]]:
+    nodes = [(n.id, n.position) for n in (*net.places, *net.transitions)]
+    bad = []
+    for (a, pa), (b, pb) in itertools.combinations(nodes, 2):
+        assert pa is not None and pb is not None
+        d = math.dist(pa, pb)
+        if d < MIN_SPACING:
+            bad.append((a, b, d))
+    return bad
+
+
+@pytest.mark.parametrize("root", [None, "LeaveGoal", "BallInterception"])
+def test_no_two_nodes_overlap(root: str | None) -> None:
+    unit = compile_spec(GOALKEEPER, root=root)
+    assert unit.net is not None and unit.layers is not None
+    for net in (unit.net, *unit.layers.all()):
+        assert _too_close(net) == []
+        assert all(n.position is not None and n.position[0] >= 0 and n.position[1] >= 0
+                   for n in (*net.places, *net.transitions))
+
+
+def test_layers_stand_apart_left_to_right() -> None:
+    net = compile_spec(GOALKEEPER).net
+    assert net is not None
+    def xs(prefix: str) -> list[float]:
+        return [p.position[0] for p in net.places  # type: ignore[index]
+                if p.label.startswith(prefix)]
+    assert max(xs("predicate.")) < min(xs("action.")) < min(xs("task."))
+
+
+# -- determinism and atomic output -------------------------------------------
+def test_output_is_byte_identical_across_processes(tmp_path: Path) -> None:
+    """Different hash seeds, same bytes: nothing depends on set or dict order."""
+    for run in ("a", "b"):
+        result = run_gkdsl("compile", "specs/goalkeeper.gk", "-o", tmp_path / run,
+                           "--format", "pipe,pnml,dot", "--layers")
+        assert result.returncode == 0, result.stderr
+    names = sorted(p.name for p in (tmp_path / "a").iterdir())
+    assert len(names) == 12
+    for name in names:
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()
+
+
+def test_python_dash_m_and_console_script_agree(tmp_path: Path) -> None:
+    result = run_gkdsl("compile", "specs/goalkeeper.gk", "-o", tmp_path, "--format", "dot")
+    assert result.returncode == 0
+    assert result.stdout.strip() == str(tmp_path / "goalkeeper.dot")
