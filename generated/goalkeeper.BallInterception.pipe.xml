@@ -506,8 +506,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
-<transition id="GKFollowsBallToPenaltyArea.from_GKInGoal">
+<transition id="CaughtBallStops">
  <graphics><position x="300.0" y="380.0"/></graphics>
+ <name><value>CaughtBallStops</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>10.0</value></rate>
+ <timed><value>true</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
+<transition id="GKFollowsBallToPenaltyArea.from_GKInGoal">
+ <graphics><position x="380.0" y="380.0"/></graphics>
  <name><value>GKFollowsBallToPenaltyArea.from_GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -516,7 +525,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal">
- <graphics><position x="380.0" y="380.0"/></graphics>
+ <graphics><position x="300.0" y="460.0"/></graphics>
  <name><value>GKFollowsBallToPenaltyArea.from_GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -525,7 +534,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToPenaltyArea.from_GKInOffGoal">
- <graphics><position x="300.0" y="460.0"/></graphics>
+ <graphics><position x="380.0" y="460.0"/></graphics>
  <name><value>GKFollowsBallToPenaltyArea.from_GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -534,7 +543,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInGoal">
- <graphics><position x="380.0" y="460.0"/></graphics>
+ <graphics><position x="300.0" y="540.0"/></graphics>
  <name><value>GKFollowsBallToCloseGoal.from_GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -543,7 +552,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea">
- <graphics><position x="300.0" y="540.0"/></graphics>
+ <graphics><position x="380.0" y="540.0"/></graphics>
  <name><value>GKFollowsBallToCloseGoal.from_GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -552,7 +561,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInOffGoal">
- <graphics><position x="380.0" y="540.0"/></graphics>
+ <graphics><position x="300.0" y="620.0"/></graphics>
  <name><value>GKFollowsBallToCloseGoal.from_GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -561,7 +570,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKLeavesPosition">
- <graphics><position x="300.0" y="620.0"/></graphics>
+ <graphics><position x="380.0" y="620.0"/></graphics>
  <name><value>GKLeavesPosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>10.0</value></rate>
@@ -570,7 +579,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallMovesAwayFromGK">
- <graphics><position x="380.0" y="620.0"/></graphics>
+ <graphics><position x="300.0" y="700.0"/></graphics>
  <name><value>BallMovesAwayFromGK</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.3</value></rate>
@@ -579,7 +588,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStartsMoving">
- <graphics><position x="300.0" y="700.0"/></graphics>
+ <graphics><position x="380.0" y="700.0"/></graphics>
  <name><value>GKStartsMoving</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>4.0</value></rate>
@@ -588,7 +597,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GameEnds">
- <graphics><position x="380.0" y="700.0"/></graphics>
+ <graphics><position x="300.0" y="780.0"/></graphics>
  <name><value>GameEnds</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.000833</value></rate>
@@ -597,7 +606,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKLosesSightOfBall">
- <graphics><position x="300.0" y="780.0"/></graphics>
+ <graphics><position x="380.0" y="780.0"/></graphics>
  <name><value>GKLosesSightOfBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.0167</value></rate>
@@ -606,7 +615,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKSeesBallAgain">
- <graphics><position x="380.0" y="780.0"/></graphics>
+ <graphics><position x="300.0" y="860.0"/></graphics>
  <name><value>GKSeesBallAgain</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
@@ -1095,6 +1104,10 @@
 <arc id="BallStopped to OpponentRecoversBall" source="BallStopped" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="OpponentRecoversBall to NOT_GKHasBall" source="OpponentRecoversBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="OpponentRecoversBall to NOT_BallStopped" source="OpponentRecoversBall" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="GKHasBall to CaughtBallStops" source="GKHasBall" target="CaughtBallStops"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallMoving2Goal to CaughtBallStops" source="BallMoving2Goal" target="CaughtBallStops"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="CaughtBallStops to GKHasBall" source="CaughtBallStops" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="CaughtBallStops to NOT_BallMoving2Goal" source="CaughtBallStops" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>

@@ -3,12 +3,191 @@
 from __future__ import annotations
 
 import argparse
+import json
+import sys
+import time
 from collections.abc import Callable
+from pathlib import Path
 
-from gkdsl.diagnostics import SourceCache
+from gkdsl.diagnostics import Diagnostic, GkError, SourceCache
+from gkdsl.graph import Condition, NetProperty, PlaceTest, PropertyKind, Semantics
+from gkdsl.net import Net
+from gkdsl.source import Span
 
-HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {}
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+COMMAND_LINE = "<command line>"
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text.replace("_", ""))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text}")
+    return value
+
+
+def _bound(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"a bound must be >= 0, got {text}")
+    return value
+
+
+# -- targets: a spec or a PNML file ---------------------------------------------
+def load_net(target: Path, root: str | None, sources: SourceCache,
+             werror: bool = False) -> tuple[Net, object]:
+    """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
+    from gkdsl.pipeline import compile_spec
+    from gkdsl.pnml_read import read_pnml
+
+    if target.suffix == ".gk":
+        unit = compile_spec(target, root, sources)
+        for w in unit.warnings:
+            from gkdsl.diagnostics import render
+            print(render(w, sources), file=sys.stderr)
+        if werror and unit.warnings:
+            raise GkError(Diagnostic("GK004", f"{len(unit.warnings)} warning(s) treated as "
+                                     "errors (--werror)"))
+        assert unit.net is not None
+        return unit.net, unit
+    if root is not None:
+        raise GkError(_cli_error("--root applies to .gk specs, not to PNML files", "--root"))
+    return read_pnml(target), target
+
+
+def _cli_error(message: str, culprit: str | None = None, code: str = "GK004") -> Diagnostic:
+    argv = _argv()
+    line = " ".join(["gkdsl", *argv])
+    span = None
+    if culprit and culprit in line:
+        col = line.rfind(culprit) + 1
+        span = Span(COMMAND_LINE, 1, col, 1, col + len(culprit))
+    return Diagnostic(code, message, span)
+
+
+def _argv() -> list[str]:
+    from gkdsl.cli import _Parser
+    return _Parser.argv
+
+
+def _flag_condition(net: Net, text: str) -> Condition:
+    """'X, not Y' over predicate names, place ids or place labels."""
+    tests = []
+    for part in (p.strip() for p in text.split(",")):
+        positive = not part.startswith("not ")
+        name = part.removeprefix("not ").strip()
+        if not name:
+            raise GkError(_cli_error(f"empty literal in condition '{text}'", text))
+        place = (net.place_by_label(f"predicate.{name}") or net.place_by_label(name)
+                 or (net.place(name) if name in net.place_index else None))
+        if place is None:
+            raise GkError(_cli_error(f"no predicate or place named '{name}' in the net",
+                                     name, "GK101"))
+        tests.append(PlaceTest(place.id, positive))
+    return tuple(tests)
+
+
+def _flag_properties(args: argparse.Namespace, net: Net) -> tuple[NetProperty, ...]:
+    props: list[NetProperty] = []
+    for flag, kind in (("safe", PropertyKind.SAFE), ("live", PropertyKind.LIVE),
+                       ("quasi_live", PropertyKind.QUASI_LIVE),
+                       ("deadlock_free", PropertyKind.DEADLOCK_FREE),
+                       ("reversible", PropertyKind.REVERSIBLE)):
+        if getattr(args, flag):
+            props.append(NetProperty(f"{kind.value} (--{flag.replace('_', '-')})", kind))
+    if args.bounded is not None:
+        props.append(NetProperty(f"bounded {args.bounded} (--bounded)", PropertyKind.BOUNDED,
+                                 bound=args.bounded))
+    for kind in (PropertyKind.ALWAYS, PropertyKind.NEVER, PropertyKind.REACHABLE):
+        for text in getattr(args, kind.value) or ():
+            props.append(NetProperty(f"{kind.value} {text} (--{kind.value})", kind,
+                                     condition=_flag_condition(net, text)))
+    return tuple(props)
+
+
+# -- check ----------------------------------------------------------------------
+class _Progress:
+    """States, edges and states/s on a terminal; silent when stderr is not one."""
+
+    def __init__(self) -> None:
+        self.started = time.perf_counter()
+        self.shown = False
+
+    def __call__(self, states: int, edges: int) -> None:
+        rate = states / max(time.perf_counter() - self.started, 1e-9)
+        print(f"\rexploring: {states:,} states, {edges:,} edges, {rate:,.0f} states/s ",
+              end="", file=sys.stderr, flush=True)
+        self.shown = True
+
+    def done(self) -> None:
+        if self.shown:
+            print("\r\033[K", end="", file=sys.stderr, flush=True)
+
+
+def _check(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl import check as checking
+    from gkdsl.output import write_all
+
+    net, unit = load_net(args.target, args.root, sources, args.werror)
+    if isinstance(unit, Path):
+        target = checking.target_from_net(net, str(args.target))
+    else:
+        from gkdsl.pipeline import Unit
+        assert isinstance(unit, Unit) and unit.spec is not None
+        target = checking.target_from_spec(unit.spec, net)
+    extra = _flag_properties(args, net)
+    terminals = tuple(_flag_condition(net, t) for t in args.terminal or ())
+    from dataclasses import replace
+    target = replace(target, properties=target.properties + extra,
+                     terminals=target.terminals + terminals)
+    progress = _Progress() if sys.stderr.isatty() else None
+    try:
+        report = checking.run_check(target, Semantics(args.semantics), args.max_states, progress)
+    finally:
+        if progress is not None:
+            progress.done()
+    if args.junit is not None:
+        write_all({args.junit: checking.junit_xml(report)})
+    if args.format == "json":
+        print(json.dumps(checking.to_json(report), indent=2))
+    else:
+        print(checking.render_text(report), end="")
+    return EXIT_OK if report.ok else EXIT_FAILED
+
+
+def _add_check(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    c = sub.add_parser("check", help="prove boundedness, liveness, deadlock freedom and "
+                       "declared properties on the full net")
+    c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
+    c.add_argument("--root", help="task to build instead of the spec's root")
+    c.add_argument("--semantics", choices=[s.value for s in Semantics], default="gspn",
+                   help="gspn: immediate transitions first (default); pt: plain firing")
+    c.add_argument("--max-states", type=_positive_int, default=10_000_000,
+                   help="stop with exit 2 past this many markings (default 10,000,000)")
+    c.add_argument("--format", choices=["text", "json"], default="text")
+    c.add_argument("--junit", type=Path, help="also write a JUnit XML report here")
+    c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
+    g = c.add_argument_group("properties to check besides those the spec declares")
+    g.add_argument("--safe", action="store_true")
+    g.add_argument("--bounded", type=_bound, metavar="K")
+    g.add_argument("--live", action="store_true")
+    g.add_argument("--quasi-live", action="store_true")
+    g.add_argument("--deadlock-free", action="store_true")
+    g.add_argument("--reversible", action="store_true")
+    g.add_argument("--always", action="append", metavar="COND")
+    g.add_argument("--never", action="append", metavar="COND")
+    g.add_argument("--reachable", action="append", metavar="COND")
+    g.add_argument("--terminal", action="append", metavar="COND",
+                   help="dead markings satisfying COND are intended ends, not deadlocks")
+
+
+HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {"check": _check}
 
 
 def add_analysis_commands(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    """Registered as each analysis lands; see the issues for the plan."""
+    _add_check(sub)
