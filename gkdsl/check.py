@@ -333,8 +333,16 @@ def _flows(flows: Semiflows) -> list[dict[str, int]]:
     return [dict(zip(f.support, (v for v in f.vector if v), strict=True)) for f in flows.flows]
 
 
-def junit_xml(report: CheckReport) -> str:
-    """One test case per declared property and per conservation claim."""
+def junit_xml(reports: Sequence[CheckReport]) -> str:
+    """A test suite per target; a test case per declared property and per claim."""
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<testsuites>"]
+    for report in reports:
+        lines += _junit_suite(report)
+    lines.append("</testsuites>")
+    return "\n".join(lines) + "\n"
+
+
+def _junit_suite(report: CheckReport) -> list[str]:
     from xml.sax.saxutils import escape, quoteattr
 
     cases = [(r.property.name, r.holds, r.message) for r in report.results]
@@ -342,12 +350,11 @@ def junit_xml(report: CheckReport) -> str:
               for c, r in report.claims]
     failures = sum(1 for _, ok, _ in cases if not ok)
     suite = quoteattr(f"gkdsl check {report.target.file}")
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             f'<testsuites><testsuite name={suite} tests="{len(cases)}" '
-             f'failures="{failures}" time="{report.seconds:.3f}">']
+    lines = [f"<testsuite name={suite} tests=\"{len(cases)}\" failures=\"{failures}\" "
+             f"time=\"{report.seconds:.3f}\">"]
     for name, ok, message in cases:
-        lines.append(f'<testcase classname={suite} name={quoteattr(name)}>' + (
-            "" if ok else f"<failure message={quoteattr(message)}>{escape(message)}</failure>")
-            + "</testcase>")
-    lines.append("</testsuite></testsuites>")
-    return "\n".join(lines) + "\n"
+        failure = "" if ok else (f"<failure message={quoteattr(message)}>"
+                                 f"{escape(message)}</failure>")
+        lines.append(f"<testcase classname={suite} name={quoteattr(name)}>{failure}</testcase>")
+    lines.append("</testsuite>")
+    return lines

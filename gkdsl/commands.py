@@ -8,11 +8,15 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from gkdsl.diagnostics import Diagnostic, GkError, SourceCache
 from gkdsl.graph import Condition, NetProperty, PlaceTest, PropertyKind, Semantics
 from gkdsl.net import Net
 from gkdsl.source import Span
+
+if TYPE_CHECKING:
+    from gkdsl.check import CheckReport
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 COMMAND_LINE = "<command line>"
@@ -129,41 +133,63 @@ class _Progress:
             print("\r\033[K", end="", file=sys.stderr, flush=True)
 
 
-def _check(args: argparse.Namespace, sources: SourceCache) -> int:
-    from gkdsl import check as checking
-    from gkdsl.output import write_all
+def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
+               ) -> CheckReport:
+    from dataclasses import replace
 
-    net, unit = load_net(args.target, args.root, sources, args.werror)
+    from gkdsl import check as checking
+
+    net, unit = load_net(target_path, args.root, sources, args.werror)
     if isinstance(unit, Path):
-        target = checking.target_from_net(net, str(args.target))
+        target = checking.target_from_net(net, str(target_path))
     else:
         from gkdsl.pipeline import Unit
         assert isinstance(unit, Unit) and unit.spec is not None
         target = checking.target_from_spec(unit.spec, net)
-    extra = _flag_properties(args, net)
     terminals = tuple(_flag_condition(net, t) for t in args.terminal or ())
-    from dataclasses import replace
-    target = replace(target, properties=target.properties + extra,
+    target = replace(target, properties=target.properties + _flag_properties(args, net),
                      terminals=target.terminals + terminals)
     progress = _Progress() if sys.stderr.isatty() else None
     try:
-        report = checking.run_check(target, Semantics(args.semantics), args.max_states, progress)
+        return checking.run_check(target, Semantics(args.semantics), args.max_states, progress)
     finally:
         if progress is not None:
             progress.done()
+
+
+def _check(args: argparse.Namespace, sources: SourceCache) -> int:
+    """Check every target; bad input in one is reported and the others still run."""
+    from gkdsl import check as checking
+    from gkdsl.diagnostics import emit
+    from gkdsl.output import write_all
+
+    reports: list[CheckReport] = []
+    bad_input = False
+    for target_path in args.targets:
+        try:
+            reports.append(_check_one(target_path, args, sources))
+        except GkError as exc:
+            if len(args.targets) == 1:
+                raise
+            emit(exc.diagnostics, sources)
+            bad_input = True
     if args.junit is not None:
-        write_all({args.junit: checking.junit_xml(report)})
+        write_all({args.junit: checking.junit_xml(reports)})
     if args.format == "json":
-        print(json.dumps(checking.to_json(report), indent=2))
+        documents = [checking.to_json(r) for r in reports]
+        print(json.dumps(documents[0] if len(args.targets) == 1 else documents, indent=2))
     else:
-        print(checking.render_text(report), end="")
-    return EXIT_OK if report.ok else EXIT_FAILED
+        print("\n".join(checking.render_text(r) for r in reports), end="")
+    if bad_input:
+        return EXIT_BAD_INPUT
+    return EXIT_OK if all(r.ok for r in reports) else EXIT_FAILED
 
 
 def _add_check(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     c = sub.add_parser("check", help="prove boundedness, liveness, deadlock freedom and "
                        "declared properties on the full net")
-    c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
+    c.add_argument("targets", type=Path, nargs="+", metavar="TARGET",
+                   help="a .gk spec or a PNML file (PIPE or ISO); several are checked in turn")
     c.add_argument("--root", help="task to build instead of the spec's root")
     c.add_argument("--semantics", choices=[s.value for s in Semantics], default="gspn",
                    help="gspn: immediate transitions first (default); pt: plain firing")

@@ -382,8 +382,23 @@ def _layer(extra: dict[str, _Element]) -> Layer:
 
 
 def _origin(extra: dict[str, _Element]) -> Origin | None:
+    """gkdsl's own origin: the spec text a node came from, with its span when given."""
     element = extra.get("origin")
-    return Origin(element.text) if element is not None and element.text else None
+    if element is None or not element.text:
+        return None
+    return Origin(element.text, _origin_span(element))
+
+
+def _origin_span(element: _Element) -> Span | None:
+    a = element.attrs
+    if "file" not in a:
+        return None
+    try:
+        numbers = [int(a[k]) for k in ("line", "column", "end_line", "end_column")]
+    except (KeyError, ValueError):
+        raise _bad("an <origin> span needs whole-number line, column, end_line and "
+                   "end_column attributes", element) from None
+    return Span(a["file"], *numbers)
 
 
 def _iso_place(node: _Element, node_id: str) -> Place:

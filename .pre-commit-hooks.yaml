@@ -1,0 +1,13 @@
+# Use from another repository's .pre-commit-config.yaml:
+#   - repo: <this repository>
+#     rev: <a tag or commit>
+#     hooks:
+#       - id: gkdsl-check
+#         exclude: ^specs/lib/      # files that only hold shared declarations
+- id: gkdsl-check
+  name: gkdsl check
+  description: Prove that changed .gk task models still keep the properties they declare.
+  entry: gkdsl check
+  language: python
+  files: \.gk$
+  require_serial: true
