@@ -156,8 +156,9 @@ class _Coordinator:
         return self.b.place(self.b.fresh_label(label), None, initial, origin)
 
     def _immediate(self, label: str, weight: float, origin: Origin, takes: list[str],
-                   gives: list[str], tests: ir.Condition = ()) -> str:
-        tid = self.b.transition(label, Kind.IMMEDIATE, weight, origin)
+                   gives: list[str], tests: ir.Condition = (),
+                   decision: tuple[str, str] | None = None) -> str:
+        tid = self.b.transition(label, Kind.IMMEDIATE, weight, origin, decision=decision)
         tested = [_lit_place(self.b, lit) for lit in tests]
         self.b.connect(tid, [*takes, *tested], [*gives, *tested])
         return tid
@@ -233,7 +234,7 @@ class _Coordinator:
             origin = Origin(f"{prefix} chooses {opt.name} at choice point {step.name} "
                             f"(weight {opt.weight.value:g})", opt.weight.span)
             self._immediate(f"{prefix}.{step.name}.{opt.name}", opt.weight.value, origin,
-                            [entry], [start])
+                            [entry], [start], decision=(step.name, opt.name))
             self._block(opt.body, prefix, start, exit_)
 
     def _branch(self, step: ir.Branch, prefix: str, entry: str, exit_: str) -> None:

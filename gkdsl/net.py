@@ -71,6 +71,10 @@ class Transition:
     layer: Layer = Layer.EXTERNAL
     origin: Origin | None = None
     position: tuple[float, float] | None = None
+    # For an alternative of a choice point: (choice point, option), as named in the
+    # spec. Every instance of the choice (a sub-task expanded twice) carries the same
+    # pair, so sweeping or learning a choice point's weights changes all of them.
+    decision: tuple[str, str] | None = None
 
     @property
     def immediate(self) -> bool:

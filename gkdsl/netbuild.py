@@ -66,11 +66,12 @@ class NetBuilder:
         return pid
 
     def transition(self, label: str, kind: Kind, rate: float, origin: Origin,
-                   wanted_id: str | None = None) -> str:
+                   wanted_id: str | None = None,
+                   decision: tuple[str, str] | None = None) -> str:
         label = self.fresh_label(label)
         tid = self._fresh_id(wanted_id or label)
         self.transitions[label] = Transition(tid, label, kind, rate, 1, layer=self.layer,
-                                             origin=origin)
+                                             origin=origin, decision=decision)
         return tid
 
     def arc(self, source: str, target: str) -> None:

@@ -451,7 +451,19 @@ def _iso_transition(node: _Element, node_id: str) -> Transition:
         layer=_layer(extra),
         origin=_origin(extra),
         position=_position(node),
+        decision=_decision(extra),
     )
+
+
+def _decision(extra: dict[str, _Element]) -> tuple[str, str] | None:
+    """gkdsl's mark on an alternative of a choice point: <choice point=.. option=../>."""
+    element = extra.get("choice")
+    if element is None:
+        return None
+    point, option = element.attrs.get("point"), element.attrs.get("option")
+    if not point or not option:
+        raise _bad("<choice> needs 'point' and 'option' attributes", element)
+    return (point, option)
 
 
 def _iso_arc(node: _Element, node_id: str) -> tuple[str, str, int, bool, _Element]:

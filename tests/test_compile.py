@@ -76,8 +76,9 @@ def test_choice_point_is_conflicting_immediate_transitions(monkeypatch: pytest.M
     net = compile_spec(_rel(GOLDEN / "choice.gk")).net
     assert net is not None
     options = [t for t in net.transitions if ".AorB." in t.label]
-    assert [(t.label, t.kind, t.rate) for t in options] == [
-        ("Pick.AorB.first", Kind.IMMEDIATE, 0.25), ("Pick.AorB.second", Kind.IMMEDIATE, 0.75)]
+    assert [(t.label, t.kind, t.rate, t.decision) for t in options] == [
+        ("Pick.AorB.first", Kind.IMMEDIATE, 0.25, ("AorB", "first")),
+        ("Pick.AorB.second", Kind.IMMEDIATE, 0.75, ("AorB", "second"))]
     # both take the token of the same control place: they conflict
     inputs = [_arcs(net, t.id)[0] for t in options]
     assert inputs[0] == inputs[1] == {"Pick.begin"}

@@ -38,8 +38,8 @@ def test_round_trip(spec: Path, root: str | None, fmt: Format, tmp_path: Path,
     if fmt is Format.PNML:  # the ISO file also keeps layers and spec positions
         assert [(p.layer, p.origin) for p in back.places] == [(p.layer, p.origin)
                                                               for p in net.places]
-        assert [(t.layer, t.origin) for t in back.transitions] == [(t.layer, t.origin)
-                                                                   for t in net.transitions]
+        assert [(t.layer, t.origin, t.decision) for t in back.transitions] == [
+            (t.layer, t.origin, t.decision) for t in net.transitions]
     else:
         assert all(p.layer is Layer.EXTERNAL for p in back.places)
     # and writing what was read gives the same file again
