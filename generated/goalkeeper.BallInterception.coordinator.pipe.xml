@@ -81,7 +81,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKClose2Ball">
- <graphics><position x="60.0" y="140.0"/></graphics>
+ <graphics><position x="140.0" y="140.0"/></graphics>
  <name><value>predicate.NOT_GKClose2Ball</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -99,7 +99,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKClose2Ball">
- <graphics><position x="140.0" y="60.0"/></graphics>
+ <graphics><position x="60.0" y="140.0"/></graphics>
  <name><value>predicate.GKClose2Ball</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -128,12 +128,6 @@
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
-<place id="NOT_GKHasBall">
- <graphics><position x="60.0" y="220.0"/></graphics>
- <name><value>predicate.NOT_GKHasBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
 <place id="LeaveGoal.KickOrCatch.T2.taken">
  <graphics><position x="460.0" y="1260.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T2.taken</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
@@ -153,9 +147,15 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKHasBall">
- <graphics><position x="140.0" y="140.0"/></graphics>
+ <graphics><position x="60.0" y="220.0"/></graphics>
  <name><value>predicate.GKHasBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="NOT_GKHasBall">
+ <graphics><position x="140.0" y="220.0"/></graphics>
+ <name><value>predicate.NOT_GKHasBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.LeaveOrStay.T1.taken">
@@ -176,15 +176,9 @@
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
-<place id="GKInGoal">
- <graphics><position x="140.0" y="220.0"/></graphics>
- <name><value>predicate.GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="BallStopped">
- <graphics><position x="60.0" y="300.0"/></graphics>
- <name><value>predicate.BallStopped</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+<place id="NOT_BallInPenaltyArea">
+ <graphics><position x="140.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_BallInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
@@ -213,7 +207,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKInPosition">
- <graphics><position x="140.0" y="300.0"/></graphics>
+ <graphics><position x="60.0" y="300.0"/></graphics>
  <name><value>predicate.GKInPosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -231,7 +225,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInCloseGoal">
- <graphics><position x="60.0" y="380.0"/></graphics>
+ <graphics><position x="140.0" y="300.0"/></graphics>
  <name><value>predicate.BallInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -267,7 +261,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInOffGoal">
- <graphics><position x="140.0" y="380.0"/></graphics>
+ <graphics><position x="60.0" y="380.0"/></graphics>
  <name><value>predicate.BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -288,6 +282,12 @@
  <graphics><position x="540.0" y="540.0"/></graphics>
  <name><value>BallInterception.DefendOnGoalLine.running_3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="NOT_BallInOffGoal">
+ <graphics><position x="140.0" y="380.0"/></graphics>
+ <name><value>predicate.NOT_BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <transition id="BallInterception.when.BallInPenaltyArea">
@@ -655,9 +655,9 @@
 <arc id="LeaveGoal.start.KickBall to LeaveGoal.KickBall.running" source="LeaveGoal.start.KickBall" target="LeaveGoal.KickBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="action.KickBall to LeaveGoal.stop.KickBall" source="action.KickBall" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.KickBall.running to LeaveGoal.stop.KickBall" source="LeaveGoal.KickBall.running" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to LeaveGoal.stop.KickBall" source="NOT_GKHasBall" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to LeaveGoal.stop.KickBall" source="NOT_GKClose2Ball" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.KickBall to LeaveGoal.loop" source="LeaveGoal.stop.KickBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="LeaveGoal.stop.KickBall to NOT_GKHasBall" source="LeaveGoal.stop.KickBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.KickBall to NOT_GKClose2Ball" source="LeaveGoal.stop.KickBall" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.when.GKClose2Ball.held to LeaveGoal.KickOrCatch.T2" source="LeaveGoal.when.GKClose2Ball.held" target="LeaveGoal.KickOrCatch.T2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.KickOrCatch.T2 to LeaveGoal.KickOrCatch.T2.taken" source="LeaveGoal.KickOrCatch.T2" target="LeaveGoal.KickOrCatch.T2.taken"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.KickOrCatch.T2.taken to LeaveGoal.start.CatchBall" source="LeaveGoal.KickOrCatch.T2.taken" target="LeaveGoal.start.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -686,11 +686,9 @@
 <arc id="BallInterception.start.DefendOnGoalLine to BallInterception.DefendOnGoalLine.running" source="BallInterception.start.DefendOnGoalLine" target="BallInterception.DefendOnGoalLine.running"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="action.DefendOnGoalLine to BallInterception.stop.DefendOnGoalLine" source="action.DefendOnGoalLine" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.DefendOnGoalLine.running to BallInterception.stop.DefendOnGoalLine" source="BallInterception.DefendOnGoalLine.running" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInGoal to BallInterception.stop.DefendOnGoalLine" source="GKInGoal" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallStopped to BallInterception.stop.DefendOnGoalLine" source="BallStopped" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_BallInPenaltyArea to BallInterception.stop.DefendOnGoalLine" source="NOT_BallInPenaltyArea" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.DefendOnGoalLine to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInterception.stop.DefendOnGoalLine to GKInGoal" source="BallInterception.stop.DefendOnGoalLine" target="GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInterception.stop.DefendOnGoalLine to BallStopped" source="BallInterception.stop.DefendOnGoalLine" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.DefendOnGoalLine to NOT_BallInPenaltyArea" source="BallInterception.stop.DefendOnGoalLine" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.when.BallInPenaltyArea.held to BallInterception.LeaveOrStay.Back" source="BallInterception.when.BallInPenaltyArea.held" target="BallInterception.LeaveOrStay.Back"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.LeaveOrStay.Back to BallInterception.LeaveOrStay.Back.taken" source="BallInterception.LeaveOrStay.Back" target="BallInterception.LeaveOrStay.Back.taken"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.LeaveOrStay.Back.taken to BallInterception.start.Go2HomePosition" source="BallInterception.LeaveOrStay.Back.taken" target="BallInterception.start.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -706,11 +704,9 @@
 <arc id="BallInterception.start.DefendOnGoalLine_2 to BallInterception.DefendOnGoalLine.running_2" source="BallInterception.start.DefendOnGoalLine_2" target="BallInterception.DefendOnGoalLine.running_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="action.DefendOnGoalLine to BallInterception.stop.DefendOnGoalLine_2" source="action.DefendOnGoalLine" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.DefendOnGoalLine.running_2 to BallInterception.stop.DefendOnGoalLine_2" source="BallInterception.DefendOnGoalLine.running_2" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInGoal to BallInterception.stop.DefendOnGoalLine_2" source="GKInGoal" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallStopped to BallInterception.stop.DefendOnGoalLine_2" source="BallStopped" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_BallInPenaltyArea to BallInterception.stop.DefendOnGoalLine_2" source="NOT_BallInPenaltyArea" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.DefendOnGoalLine_2 to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInterception.stop.DefendOnGoalLine_2 to GKInGoal" source="BallInterception.stop.DefendOnGoalLine_2" target="GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInterception.stop.DefendOnGoalLine_2 to BallStopped" source="BallInterception.stop.DefendOnGoalLine_2" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.DefendOnGoalLine_2 to NOT_BallInPenaltyArea" source="BallInterception.stop.DefendOnGoalLine_2" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInCloseGoal" source="BallInterception.begin" target="BallInterception.when.BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInCloseGoal to BallInterception.when.BallInCloseGoal" source="BallInCloseGoal" target="BallInterception.when.BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.when.BallInCloseGoal to BallInterception.when.BallInCloseGoal.held" source="BallInterception.when.BallInCloseGoal" target="BallInterception.when.BallInCloseGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -748,11 +744,9 @@
 <arc id="BallInterception.start.DefendOnGoalLine_3 to BallInterception.DefendOnGoalLine.running_3" source="BallInterception.start.DefendOnGoalLine_3" target="BallInterception.DefendOnGoalLine.running_3"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="action.DefendOnGoalLine to BallInterception.stop.DefendOnGoalLine_3" source="action.DefendOnGoalLine" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.DefendOnGoalLine.running_3 to BallInterception.stop.DefendOnGoalLine_3" source="BallInterception.DefendOnGoalLine.running_3" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInGoal to BallInterception.stop.DefendOnGoalLine_3" source="GKInGoal" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallStopped to BallInterception.stop.DefendOnGoalLine_3" source="BallStopped" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_BallInOffGoal to BallInterception.stop.DefendOnGoalLine_3" source="NOT_BallInOffGoal" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.DefendOnGoalLine_3 to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine_3" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInterception.stop.DefendOnGoalLine_3 to GKInGoal" source="BallInterception.stop.DefendOnGoalLine_3" target="GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInterception.stop.DefendOnGoalLine_3 to BallStopped" source="BallInterception.stop.DefendOnGoalLine_3" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.DefendOnGoalLine_3 to NOT_BallInOffGoal" source="BallInterception.stop.DefendOnGoalLine_3" target="NOT_BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.loop to BallInterception.loop.exit" source="BallInterception.loop" target="BallInterception.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="GKHasBall to BallInterception.loop.exit" source="GKHasBall" target="BallInterception.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.loop.exit to BallInterception.end" source="BallInterception.loop.exit" target="BallInterception.end"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>

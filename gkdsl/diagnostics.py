@@ -53,6 +53,10 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _e("GK004", "bad command-line argument",
        "A flag or its value is not what the command accepts (an unknown format, a malformed "
        "weight range, a negative state limit). `gkdsl COMMAND --help` lists the flags."),
+    _e("GK006", "bad measure",
+       "A --measure is not one of: P(ever C), P(C), P(C at T), P(C within T), time(ever C), "
+       "E(place), X(transition), where C is a condition such as `BallInGoal, not GKHasBall` "
+       "and T a time. Names are predicates, place ids or labels, transition ids or labels."),
     _e("GK005", "unknown diagnostic code",
        "`gkdsl explain` was given a code that is not in the table. `gkdsl explain` without "
        "a code lists them all."),
@@ -122,6 +126,29 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _e("GK505", "unbounded net",
        "A place can hold arbitrarily many tokens, so the reachability graph is infinite. "
        "The message shows a firing sequence that pumps the place."),
+    # -- learning: GK7xx
+    _e("GK701", "no choice point to learn",
+       "`gkdsl learn` tunes the weights of `choose` blocks, and the task it builds (--root, "
+       "or the innermost task holding every choice point) has none. Pick a task that "
+       "contains a choice point."),
+    _e("GK702", "no rewards declared",
+       "Learning needs something to maximise: add `reward VALUE when CONDITION` lines to "
+       "the spec (a reward is paid each time its condition becomes true)."),
+    _e("GK703", "no decision reachable",
+       "The task has choice points, but no marking reachable from the initial marking opens "
+       "two of a choice point's alternatives, so there is nothing to decide. Check the "
+       "guards and the initial state (`gkdsl check` shows what is reachable)."),
+    _e("GK704", "two choice points in one marking",
+       "A marking opens alternatives of two choice points at once; `gkdsl learn` decides one "
+       "choice point per marking. Sequence the two choices in the plan."),
+    _e("GK705", "choice point in an imported file",
+       "`gkdsl learn -o` writes one file: the spec given on the command line, with new "
+       "weights. A choice point declared in an imported file would need that file rewritten "
+       "too; move the choice into the main spec."),
+    _e("GK706", "no goal to measure",
+       "`gkdsl learn` reports the probability of an outcome that ends an episode (a goal "
+       "against): the spec's first `terminal` condition, or --goal. Declare one, and make "
+       "sure it can hold in the task's net."),
     # -- warnings: GK9xx
     _w("GK901", "unused predicate",
        "A predicate is declared but no event, action, task, property or exclusive group "

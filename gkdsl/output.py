@@ -15,7 +15,7 @@ from pathlib import Path
 from gkdsl.diagnostics import error
 
 
-def write_all(files: Mapping[Path, str]) -> None:
+def write_all(files: Mapping[Path, str | bytes]) -> None:
     staged: list[tuple[str, Path]] = []
     try:
         for path, text in files.items():
@@ -24,8 +24,9 @@ def write_all(files: Mapping[Path, str]) -> None:
                 fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
             except OSError as exc:
                 raise error("GK001", f"cannot write {path}: {exc.strerror}") from None
-            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-                fh.write(text)
+            data = text.encode("utf-8") if isinstance(text, str) else text
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(data)
             staged.append((tmp, path))
         for tmp, path in staged:
             os.replace(tmp, path)

@@ -1,0 +1,186 @@
+"""The quantitative commands: analyze, simulate, sweep (registered by gkdsl.commands)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+from gkdsl.commands import COMMAND_LINE, EXIT_OK, _argv, _positive_int, load_net
+from gkdsl.diagnostics import SourceCache
+from gkdsl.net import Net
+from gkdsl.source import Span
+
+
+def _argv_span(text: str) -> Span | None:
+    line = " ".join(["gkdsl", *_argv()])
+    col = line.rfind(text) + 1
+    return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if col > 0 else None
+
+
+def default_measures(unit: object, net: Net) -> list[str]:
+    """For a spec: reaching each terminal and reward condition, and its mean time."""
+    from gkdsl import ir
+    from gkdsl.pipeline import Unit
+
+    if not isinstance(unit, Unit) or unit.spec is None:
+        return []
+    conditions = [*unit.spec.terminals, *(r.condition for r in unit.spec.rewards)]
+    texts = list(dict.fromkeys(ir.describe(c) for c in conditions))
+    return [m for text in texts for m in (f"P(ever {text})", f"time(ever {text})")]
+
+
+def _analyze(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl import analyze as analysis
+    from gkdsl.measures import parse_measure
+
+    net, unit = load_net(args.target, args.root, sources, args.werror)
+    texts = args.measure or default_measures(unit, net)
+    measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
+    report = analysis.analyze(net, str(args.target), measures, args.time or (),
+                              args.max_states)
+    if args.format == "json":
+        print(json.dumps(analysis.to_json(report), indent=2))
+    else:
+        print(analysis.render_text(report), end="")
+    return EXIT_OK
+
+
+def _time_value(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a time") from None
+    if not (value >= 0 and value != float("inf")):
+        raise argparse.ArgumentTypeError(f"a time must be finite and >= 0, got {text}")
+    return value
+
+
+def target_arguments(c: argparse.ArgumentParser) -> None:
+    c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
+    c.add_argument("--root", help="task to build instead of the spec's root")
+    c.add_argument("--max-states", type=_positive_int, default=10_000_000,
+                   help="stop with exit 2 past this many markings (default 10,000,000)")
+    c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
+
+
+def _add_analyze(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    c = sub.add_parser("analyze", help="exact steady-state, transient and reachability "
+                       "measures of the full GSPN")
+    target_arguments(c)
+    c.add_argument("--measure", action="append", metavar="M",
+                   help="P(ever C), time(ever C), P(C), P(C at T), P(C within T), E(place), "
+                   "X(transition); repeatable (default: the spec's terminal and reward "
+                   "conditions)")
+    c.add_argument("--time", type=_time_value, nargs="+", metavar="T",
+                   help="also give P(C at T) for each condition at these times")
+    c.add_argument("--format", choices=["text", "json"], default="text")
+
+
+# -- sweep --------------------------------------------------------------------------
+def _weight_range(text: str) -> tuple[float, ...]:
+    from gkdsl.sweep import parse_range
+
+    try:
+        return parse_range(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _fixed_weight(text: str) -> tuple[str, float]:
+    name, _, value = text.partition("=")
+    try:
+        weight = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not OPTION=WEIGHT") from None
+    if not name or not 0 <= weight <= 1:
+        raise argparse.ArgumentTypeError(f"'{text}' is not OPTION=WEIGHT with 0 <= WEIGHT <= 1")
+    return name, weight
+
+
+def _sweep(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl.analyze import ExactModel
+    from gkdsl.commands import _cli_error
+    from gkdsl.diagnostics import GkError
+    from gkdsl.measures import parse_measure
+    from gkdsl.output import write_all
+    from gkdsl.sweep import SweepRow, options_of, plot_png, to_csv, weights_at, with_choice_weights
+
+    net, unit = load_net(args.target, args.root, sources, args.werror)
+    options = options_of(net, args.choice)
+    swept = args.option or next(iter(options))
+    fixed = dict(args.fix or ())
+    for name in (swept, *fixed):
+        if name not in options:
+            raise GkError(_cli_error(f"choice point {args.choice} has no option '{name}' "
+                                     f"(options: {', '.join(options)})", name, "GK101"))
+    texts = args.measure or default_measures(unit, net)[::2]
+    measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
+    rows = []
+    for w in args.weights:
+        weights = weights_at(options, swept, w, fixed)
+        if any(v < -1e-12 for v in weights.values()):
+            raise GkError(_cli_error(f"the fixed weights leave {1 - w - sum(fixed.values()):g} "
+                                     f"for the other options at {swept}={w:g}", "--fix"))
+        point = with_choice_weights(net, args.choice, weights)
+        model = ExactModel(point, args.max_states)
+        exact = tuple(model.value(m).value for m in measures)
+        simulated = _simulated(point, measures, args) if args.runs else ()
+        rows.append(SweepRow(w, tuple(weights.items()), exact, simulated))
+    text = to_csv(args.choice, swept, [m.text for m in measures], rows)
+    files: dict[Path, str | bytes] = {}
+    if args.output is not None:
+        files[args.output] = text
+    if args.plot is not None:
+        png = plot_png(args.choice, swept, [m.text for m in measures], rows)
+        if png is None:
+            print("gkdsl: no plot: matplotlib is not installed (pip install 'gkdsl[plot]')",
+                  file=sys.stderr)
+        else:
+            files[args.plot] = png
+    write_all(files)
+    print(text, end="")
+    return EXIT_OK
+
+
+def _simulated(net: Net, measures: list, args: argparse.Namespace  # type: ignore[type-arg]
+               ) -> tuple[tuple[float, float, float], ...]:
+    from gkdsl.simulation import estimate
+
+    return tuple((e.mean, e.low, e.high)
+                 for e in estimate(net, measures, args.runs, args.seed, args.horizon))
+
+
+def _add_sweep(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    c = sub.add_parser("sweep", help="vary the weights of one choice point; measures exactly "
+                       "and by simulation, as CSV (and a PNG plot with the plot extra)")
+    target_arguments(c)
+    c.add_argument("--choice", required=True, help="the choice point, as named in the spec")
+    c.add_argument("--option", help="the option whose weight is swept (default: the first)")
+    c.add_argument("--weights", type=_weight_range, default=_weight_range("0:1:0.1"),
+                   help="start:stop:step or a list (default 0:1:0.1)")
+    c.add_argument("--fix", type=_fixed_weight, action="append", metavar="OPTION=W",
+                   help="hold another option's weight fixed (e.g. Back=0)")
+    c.add_argument("--measure", action="append", metavar="M",
+                   help="as for analyze (default: P(ever C) for the spec's terminal and "
+                   "reward conditions)")
+    c.add_argument("--runs", type=int, default=1000,
+                   help="simulation runs per point, 0 for exact figures only (default 1000)")
+    c.add_argument("--seed", type=int, default=1, help="simulation seed (default 1)")
+    c.add_argument("--horizon", type=_time_value, default=None,
+                   help="simulated time per run (default: until a dead marking)")
+    c.add_argument("-o", "--output", type=Path, help="write the CSV here too")
+    c.add_argument("--plot", type=Path, help="write a PNG plot here (needs matplotlib)")
+
+
+HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {
+    "analyze": _analyze,
+    "sweep": _sweep,
+}
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    _add_analyze(sub)
+    _add_sweep(sub)
