@@ -216,4 +216,8 @@ HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {"check"
 
 
 def add_analysis_commands(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    from gkdsl import quantitative
+
     _add_check(sub)
+    quantitative.add_commands(sub)
+    HANDLERS.update(quantitative.HANDLERS)
