@@ -506,12 +506,13 @@ def _arnoldi_cycle(
             coef = np.einsum("kn,n->k", basis[: j + 1], w)
             w -= np.einsum("kn,k->n", basis[: j + 1], coef)
             h[: j + 1, j] += coef
-        h[j + 1, j] = math.sqrt(_dot(w, w))
+        norm = math.sqrt(_dot(w, w))
+        h[j + 1, j] = norm
         _rotate(h, g, cs, sn, j)
         k = j + 1
-        if h[j + 1, j] == 0.0 or abs(g[j + 1]) <= target:
+        if norm == 0.0 or abs(g[j + 1]) <= target:
             break
-        basis[j + 1] = w / math.sqrt(_dot(w, w))
+        basis[j + 1] = w / norm
     y = np.linalg.solve(np.triu(h[:k, :k]), g[:k])
     return np.asarray(np.einsum("kn,k->n", basis[:k], y), dtype=float)
 

@@ -79,6 +79,56 @@ def _add_analyze(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-
     c.add_argument("--format", choices=["text", "json"], default="text")
 
 
+# -- simulate -------------------------------------------------------------------------
+def _simulate(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl.measures import parse_measure
+    from gkdsl.simulate import simulate
+    from gkdsl.simulation import DEFAULT_HORIZON, estimate
+
+    net, unit = load_net(args.target, args.root, sources, args.werror)
+    texts = args.measure or default_measures(unit, net)[::2]
+    measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
+    horizon = args.horizon or DEFAULT_HORIZON
+    estimates = estimate(net, measures, args.runs, args.seed, horizon)
+    whole = simulate(net, args.runs, horizon, args.seed, warmup=horizon / 2)
+    if args.format == "json":
+        print(json.dumps({
+            "target": str(args.target), "net": net.name, "runs": args.runs,
+            "seed": args.seed, "horizon": horizon, "firings": whole.firings,
+            "measures": {m.text: _estimate_json(e) for m, e in zip(measures, estimates,
+                                                                   strict=True)},
+            "expected_tokens": {p.id: _estimate_json(e)
+                                for p, e in zip(net.places, whole.tokens, strict=True)},
+            "throughput": {t.id: _estimate_json(e)
+                           for t, e in zip(net.transitions, whole.throughput, strict=True)},
+        }, indent=2))
+        return EXIT_OK
+    print(f"{args.target}: net {net.name}: {args.runs:,} runs to time {horizon:g}, "
+          f"seed {args.seed}, 95% confidence intervals")
+    for m, e in zip(measures, estimates, strict=True):
+        print(f"  {m.text} = {e.mean:.6g}  [{e.low:.6g}, {e.high:.6g}]")
+    return EXIT_OK
+
+
+def _estimate_json(e: object) -> dict[str, float | str]:
+    from gkdsl.simulate import Estimate
+
+    assert isinstance(e, Estimate)
+    return {k: (v if v == v else "nan") for k, v in
+            (("mean", e.mean), ("low", e.low), ("high", e.high))}
+
+
+def _add_simulate(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    c = sub.add_parser("simulate", help="Monte Carlo token game with confidence intervals")
+    target_arguments(c)
+    c.add_argument("--runs", type=_positive_int, default=1000, help="runs (default 1000)")
+    c.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    c.add_argument("--horizon", type=_time_value, default=None,
+                   help="simulated time per run (default 1000)")
+    c.add_argument("--measure", action="append", metavar="M", help="as for analyze")
+    c.add_argument("--format", choices=["text", "json"], default="text")
+
+
 # -- sweep --------------------------------------------------------------------------
 def _weight_range(text: str) -> tuple[float, ...]:
     from gkdsl.sweep import parse_range
@@ -177,10 +227,12 @@ def _add_sweep(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
 HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {
     "analyze": _analyze,
+    "simulate": _simulate,
     "sweep": _sweep,
 }
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     _add_analyze(sub)
+    _add_simulate(sub)
     _add_sweep(sub)
