@@ -8,8 +8,10 @@ with a caret under the offending argument.
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import NoReturn
 
@@ -33,23 +35,72 @@ class _Parser(argparse.ArgumentParser):
 
 def _flag_diagnostic(message: str, argv: Sequence[str], culprit: str | None = None,
                      code: str = "GK004") -> Diagnostic:
-    line = " ".join(["gkdsl", *argv])
-    culprit = culprit or next((a for a in argv if a and a in message), None)
-    column = line.find(culprit) + 1 if culprit else 0
-    span = None
-    if column > 0:
-        assert culprit is not None
-        span = Span(COMMAND_LINE, 1, column, 1, column + len(culprit))
-    return Diagnostic(code, message, span)
+    """A diagnostic with a caret under the argument it is about, when there is one."""
+    return Diagnostic(code, message, _argument_span(message, argv, culprit))
+
+
+def _argument_span(message: str, argv: Sequence[str], culprit: str | None = None
+                   ) -> Span | None:
+    """Where on the command line the culprit is: the argument given, else the one
+    the message quotes, else the part of an argument it quotes (`--format=x`), else
+    the longest argument it names. Columns are counted from the argument's place in
+    argv, so that an argument that is also a substring of another one (`-o o`,
+    `gkdsl explain k`) is found where it really is."""
+    starts = [len("gkdsl ") + sum(len(a) + 1 for a in argv[:i]) + 1 for i in range(len(argv))]
+    if culprit is not None:
+        index = max((i for i, a in enumerate(argv) if a == culprit), default=None)
+        if index is not None:
+            return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + max(len(culprit), 1))
+        fragments = [culprit]
+    else:
+        quoted = [i for i, a in enumerate(argv) if a and f"'{a}'" in message]
+        if quoted:
+            index = max(quoted, key=lambda i: len(argv[i]))
+            return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + len(argv[index]))
+        fragments = re.findall(r"'([^']+)'", message)
+    for fragment in fragments:
+        index = max((i for i, a in enumerate(argv) if fragment in a), default=None)
+        if index is not None:
+            column = starts[index] + argv[index].rfind(fragment)
+            return Span(COMMAND_LINE, 1, column, 1, column + len(fragment))
+    if culprit is None:
+        named = [i for i, a in enumerate(argv) if a and a in message]
+        if named:
+            index = max(named, key=lambda i: len(argv[i]))
+            return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + len(argv[index]))
+    return None
+
+
+def _on_command_line(d: Diagnostic, args: argparse.Namespace) -> Diagnostic:
+    """An unknown --root, or a spec file that cannot be read, has no place in any
+    source file: point at the argument that named it instead."""
+    if d.span is not None:
+        return d
+    argv = _Parser.argv
+    index = None
+    if d.code == "GK104" and args.root is not None:
+        index = max((i for i, a in enumerate(argv) if a in (args.root, f"--root={args.root}")),
+                    default=None)
+    elif d.code == "GK001":  # the only unplaced GK001 of a compile: the spec itself
+        index = max((i for i, a in enumerate(argv) if a and Path(a) == args.spec),
+                    default=None)
+    if index is None:
+        return d
+    column = len("gkdsl ") + sum(len(a) + 1 for a in argv[:index]) + 1
+    return replace(d, span=Span(COMMAND_LINE, 1, column, 1, column + len(argv[index])))
 
 
 def _formats(text: str) -> tuple[Format, ...]:
+    choices = ", ".join(f.value for f in Format)
     try:
-        return tuple(dict.fromkeys(Format(f.strip()) for f in text.split(",") if f.strip()))
+        formats = tuple(dict.fromkeys(Format(f.strip()) for f in text.split(",") if f.strip()))
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"unknown format in '{text}'; choose from {', '.join(f.value for f in Format)}"
+            f"unknown format in '{text}'; choose from {choices}"
         ) from None
+    if not formats:  # `--format ,` would compile and write nothing, successfully
+        raise argparse.ArgumentTypeError(f"no format in '{text}'; choose from {choices}")
+    return formats
 
 
 def _build_parser() -> _Parser:
@@ -78,7 +129,10 @@ def _compile(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.output import write_all
     from gkdsl.pipeline import compile_spec
 
-    unit = compile_spec(args.spec, args.root, sources)
+    try:
+        unit = compile_spec(args.spec, args.root, sources)
+    except GkError as exc:
+        raise GkError(*(_on_command_line(d, args) for d in exc.diagnostics)) from None
     if _report_warnings(unit.warnings, sources, args.werror):
         return EXIT_BAD_INPUT
     assert unit.net is not None and unit.layers is not None

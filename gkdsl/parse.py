@@ -11,7 +11,7 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-from lark import Lark, Token, Transformer, v_args
+from lark import Lark, Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 from lark.tree import Meta
 
@@ -230,9 +230,9 @@ def _syntax_error(file: str, exc: UnexpectedInput) -> Exception:
     line, column = max(exc.line, 1), max(exc.column, 1)
     if isinstance(exc, UnexpectedToken):
         tok = exc.token
-        if tok.type == "$END":
+        if tok.type == "$END":  # lark puts it at the start of the last token: go past it
             return error("GK002", "unexpected end of file" + _expected(exc.expected),
-                         Span.point(file, line, column))
+                         Span.point(file, tok.end_line or line, tok.end_column or column))
         found = f"'{tok}'" if tok.type != "NAME" else f"name '{tok}'"
         return error("GK002", f"unexpected {found}" + _expected(exc.expected),
                      _token_span(file, tok))
@@ -245,19 +245,41 @@ def _syntax_error(file: str, exc: UnexpectedInput) -> Exception:
     return error("GK002", str(exc).splitlines()[0], Span.point(file, line, column))
 
 
+# Steps nest by recursion in every pass (the tree transformer, resolve, the layer
+# builder); past a few hundred levels Python's recursion limit would end the
+# compile in a traceback. No task model nests this deep.
+MAX_NESTING = 64
+_NESTED_STEPS = frozenset({"repeat_step", "choose_step", "branch_step"})
+
+
+def _check_nesting(tree: Tree[Token], file: str) -> None:
+    """GK002 at the first step nested more than MAX_NESTING deep (iteratively)."""
+    stack: list[tuple[Tree[Token], int]] = [(tree, 0)]
+    while stack:
+        node, depth = stack.pop()
+        if node.data in _NESTED_STEPS:
+            depth += 1
+            if depth > MAX_NESTING:
+                keyword = str(node.data).removesuffix("_step")
+                raise error("GK002", f"steps nested more than {MAX_NESTING} deep",
+                            Span.point(file, node.meta.line, node.meta.column, len(keyword)))
+        stack.extend((c, depth) for c in reversed(node.children) if isinstance(c, Tree))
+
+
 def parse_text(text: str, file: str) -> ast.Module:
     """Parse one file's text. Raises GkError (GK002) on a syntax error."""
     try:
         tree = _parser().parse(text)
     except UnexpectedInput as exc:
         raise _syntax_error(file, exc) from None
+    _check_nesting(tree, file)
     items = _ToAst(file, text).transform(tree)
     return ast.Module(file, tuple(items))
 
 
 def read_source(path: Path, sources: SourceCache, span: Span | None = None) -> str:
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")  # a leading BOM is not part of the text
     except FileNotFoundError:
         raise error("GK001", f"no such file: {path}", span) from None
     except IsADirectoryError:

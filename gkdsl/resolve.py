@@ -29,16 +29,29 @@ class _Scope:
     errors: list[Diagnostic] = field(default_factory=list)
     warnings: list[Diagnostic] = field(default_factory=list)
     used: set[str] = field(default_factory=set)
+    # Some text is resolved twice (a bad constant used twice, an action's effects
+    # again as the default `until` of each `do`): each problem is reported once.
+    reported: set[Diagnostic] = field(default_factory=set)
 
     def err(self, code: str, message: str, span: Span | None, *notes: str) -> None:
-        self.errors.append(Diagnostic(code, message, span, notes))
+        self._add(self.errors, Diagnostic(code, message, span, notes))
 
     def warn(self, code: str, message: str, span: Span | None, *notes: str) -> None:
-        self.warnings.append(Diagnostic(code, message, span, notes))
+        self._add(self.warnings, Diagnostic(code, message, span, notes))
+
+    def _add(self, found: list[Diagnostic], d: Diagnostic) -> None:
+        if d not in self.reported:
+            self.reported.add(d)
+            found.append(d)
 
     def kind_of(self, name: str) -> str | None:
         decl = self.decls.get(name)
         return None if decl is None else _KIND_WORDS[type(decl)]
+
+    def a_kind_of(self, name: str) -> str:
+        """'a predicate', 'an action', 'an event', ..."""
+        kind = self.kind_of(name) or "undeclared name"
+        return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"
 
 
 def _decl_name(item: ast.Item) -> ast.Name | None:
@@ -73,7 +86,7 @@ def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = 
             scope.err("GK101", f"undefined constant '{value.text}' used as {what}", value.span)
             return ir.Number(1.0, value.span)
         if not isinstance(decl, ast.Const):
-            scope.err("GK103", f"'{value.text}' is a {scope.kind_of(value.text)}, "
+            scope.err("GK103", f"'{value.text}' is {scope.a_kind_of(value.text)}, "
                       f"not a number, but is used as {what}", value.span)
             return ir.Number(1.0, value.span)
         scope.used.add(value.text)
@@ -88,7 +101,10 @@ def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = 
     except ValueError:
         scope.err("GK301", f"{what} '{value.text}' is not a number", value.span)
         return ir.Number(1.0, value.span)
-    if not math.isfinite(number) or number <= 0:
+    if not math.isfinite(number):  # 1e999 overflows to inf: positive, but not a rate
+        scope.err("GK301", f"{what} must be a finite number, got {value.text}", value.span)
+        return ir.Number(1.0, value.span)
+    if number <= 0:
         scope.err("GK301", f"{what} must be a positive number, got {value.text}", value.span)
         return ir.Number(1.0, value.span)
     return ir.Number(number, value.span)
@@ -102,7 +118,8 @@ def _literal(scope: _Scope, lit: ast.Literal) -> ir.Literal | None:
         scope.err("GK101", f"undefined predicate '{name}'", lit.name.span)
         return None
     if kind != "predicate":
-        scope.err("GK103", f"'{name}' is a {kind}, not a predicate", lit.name.span)
+        scope.err("GK103", f"'{name}' is {scope.a_kind_of(name)}, not a predicate",
+                  lit.name.span)
         return None
     scope.used.add(name)
     return ir.Literal(name, lit.positive, lit.span)
@@ -186,7 +203,7 @@ def _groups(scope: _Scope, items: Iterable[ast.Item]) -> tuple[ir.Group, ...]:
                 continue
             owner[lit.predicate] = item.name.text
             members.append(lit.predicate)
-        if len(members) < 2:
+        if len(item.members) < 2:  # as written: a member refused above is reported already
             scope.err("GK402", f"exclusive group {item.name.text} needs at least two members",
                       item.name.span)
         groups.append(ir.Group(item.name.text, tuple(members), item.name.span))
@@ -280,8 +297,8 @@ def _do(scope: _Scope, step: ast.Do, groups: dict[str, ir.Group]) -> ir.Step:
     if decl is None:
         scope.err("GK101", f"undefined action or task '{name}'", step.target.span)
     else:
-        scope.err("GK103", f"'{name}' is a {scope.kind_of(name)}; 'do' takes an action or a task",
-                  step.target.span)
+        scope.err("GK103", f"'{name}' is {scope.a_kind_of(name)}; 'do' takes an action or a "
+                  "task", step.target.span)
     return ir.RunAction(name, (), step.span)
 
 
