@@ -214,7 +214,7 @@
 </place>
 <place id="BallInterception.DefendOnGoalLine.running_2">
  <graphics><position x="460.0" y="1820.0"/></graphics>
- <name><value>BallInterception.DefendOnGoalLine.running_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.DefendOnGoalLine.running#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
@@ -268,19 +268,19 @@
 </place>
 <place id="BallInterception.after.Go2HomePosition_2">
  <graphics><position x="540.0" y="380.0"/></graphics>
- <name><value>BallInterception.after.Go2HomePosition_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.after.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.Go2HomePosition.running_2">
  <graphics><position x="540.0" y="460.0"/></graphics>
- <name><value>BallInterception.Go2HomePosition.running_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.Go2HomePosition.running#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.DefendOnGoalLine.running_3">
  <graphics><position x="540.0" y="540.0"/></graphics>
- <name><value>BallInterception.DefendOnGoalLine.running_3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.DefendOnGoalLine.running#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
@@ -490,7 +490,7 @@
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_2">
  <graphics><position x="620.0" y="460.0"/></graphics>
- <name><value>BallInterception.start.DefendOnGoalLine_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.start.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -499,7 +499,7 @@
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_2">
  <graphics><position x="620.0" y="540.0"/></graphics>
- <name><value>BallInterception.stop.DefendOnGoalLine_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.stop.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -562,7 +562,7 @@
 </transition>
 <transition id="BallInterception.start.Go2HomePosition_2">
  <graphics><position x="620.0" y="1100.0"/></graphics>
- <name><value>BallInterception.start.Go2HomePosition_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.start.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -571,7 +571,7 @@
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition_2">
  <graphics><position x="620.0" y="1180.0"/></graphics>
- <name><value>BallInterception.stop.Go2HomePosition_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.stop.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -580,7 +580,7 @@
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_3">
  <graphics><position x="620.0" y="1260.0"/></graphics>
- <name><value>BallInterception.start.DefendOnGoalLine_3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.start.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -589,7 +589,7 @@
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_3">
  <graphics><position x="620.0" y="1340.0"/></graphics>
- <name><value>BallInterception.stop.DefendOnGoalLine_3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.stop.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>

@@ -448,7 +448,7 @@
 </place>
 <place id="BallInterception.DefendOnGoalLine.running_2">
  <graphics><position x="1100.0" y="540.0"/></graphics>
- <name><value>BallInterception.DefendOnGoalLine.running_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.DefendOnGoalLine.running#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
@@ -484,19 +484,19 @@
 </place>
 <place id="BallInterception.after.Go2HomePosition_2">
  <graphics><position x="1100.0" y="1020.0"/></graphics>
- <name><value>BallInterception.after.Go2HomePosition_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.after.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.Go2HomePosition.running_2">
  <graphics><position x="1100.0" y="1100.0"/></graphics>
- <name><value>BallInterception.Go2HomePosition.running_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.Go2HomePosition.running#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.DefendOnGoalLine.running_3">
  <graphics><position x="1100.0" y="1180.0"/></graphics>
- <name><value>BallInterception.DefendOnGoalLine.running_3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.DefendOnGoalLine.running#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
@@ -1090,7 +1090,7 @@
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_2">
  <graphics><position x="1260.0" y="220.0"/></graphics>
- <name><value>BallInterception.start.DefendOnGoalLine_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.start.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -1099,7 +1099,7 @@
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_2">
  <graphics><position x="1260.0" y="300.0"/></graphics>
- <name><value>BallInterception.stop.DefendOnGoalLine_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.stop.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -1162,7 +1162,7 @@
 </transition>
 <transition id="BallInterception.start.Go2HomePosition_2">
  <graphics><position x="1260.0" y="860.0"/></graphics>
- <name><value>BallInterception.start.Go2HomePosition_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.start.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -1171,7 +1171,7 @@
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition_2">
  <graphics><position x="1260.0" y="940.0"/></graphics>
- <name><value>BallInterception.stop.Go2HomePosition_2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.stop.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -1180,7 +1180,7 @@
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_3">
  <graphics><position x="1260.0" y="1020.0"/></graphics>
- <name><value>BallInterception.start.DefendOnGoalLine_3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.start.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>
@@ -1189,7 +1189,7 @@
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_3">
  <graphics><position x="1260.0" y="1100.0"/></graphics>
- <name><value>BallInterception.stop.DefendOnGoalLine_3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <name><value>BallInterception.stop.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
  <timed><value>false</value></timed>

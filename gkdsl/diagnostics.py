@@ -211,8 +211,10 @@ class SourceCache:
             except (OSError, UnicodeDecodeError):
                 return None
             self._texts[name] = text
-        lines = text.splitlines()
-        return lines[number - 1] if 0 < number <= len(lines) else None
+        # Only \n ends a line, as for the parser: splitlines() would also break at
+        # form feeds and U+2028 and show the wrong line.
+        lines = text.split("\n")
+        return lines[number - 1].rstrip("\r") if 0 < number <= len(lines) else None
 
 
 def render(diagnostic: Diagnostic, sources: SourceCache) -> str:

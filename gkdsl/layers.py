@@ -63,24 +63,25 @@ def effect_variants(spec: ir.Spec, condition: ir.Condition,
     """Making a literal true moves the token from its opposite place.
 
     Making a member of an exclusive group true also makes the member that
-    currently holds false. When the condition does not say which member that
-    is, the transition is split into one variant per possible member, so that
+    currently holds false. Which one that is comes from the effects (`not Y`
+    for the members it may be), else from the condition; when neither says,
+    the transition is split into one variant per possible member, so that
     "exactly one of" is a P-invariant of the net.
     """
-    base = tuple((lit.negated, lit) for lit in effects)
-    variants = [_Variant("", base, "")]
-    explicit_false = {lit.predicate for lit in effects if not lit.positive}
+    said_false: dict[str, list[str]] = {}  # group -> members the effects make false
+    made_true: dict[str, ir.Literal] = {}
     for lit in effects:
         group = spec.group_of(lit.predicate)
-        if group is None or not lit.positive:
-            continue
-        if any(m in explicit_false for m in group.members if m != lit.predicate):
-            continue  # the effects already say which member stops holding
-        known = [c.predicate for c in condition
-                 if c.positive and c.predicate in group.members and c.predicate != lit.predicate]
-        excluded = {c.predicate for c in condition if not c.positive}
-        candidates = known or [m for m in group.members
-                               if m != lit.predicate and m not in excluded]
+        if group is not None:
+            if lit.positive:
+                made_true[group.name] = lit
+            else:
+                said_false.setdefault(group.name, []).append(lit.predicate)
+    handled = {m for g, members in said_false.items() if g in made_true for m in members}
+    base = tuple((lit.negated, lit) for lit in effects if lit.predicate not in handled)
+    variants = [_Variant("", base, "")]
+    for group_name, lit in made_true.items():
+        candidates = _leaving_members(spec, condition, lit, said_false.get(group_name, []))
         variants = [
             _Variant(f"{v.suffix}.from_{m}" if len(candidates) > 1 else v.suffix,
                      (*v.moves, (ir.Literal(m, True, lit.span), ir.Literal(m, False, lit.span))),
@@ -90,9 +91,32 @@ def effect_variants(spec: ir.Spec, condition: ir.Condition,
     return variants
 
 
-def _fire(b: NetBuilder, tid: str, condition: ir.Condition, variant: _Variant,
-          extra_tests: Iterable[str] = ()) -> None:
-    """Arcs for testing a condition and moving tokens, without double-counting.
+def _leaving_members(spec: ir.Spec, condition: ir.Condition, made_true: ir.Literal,
+                     said_false: list[str]) -> list[str]:
+    """The members of made_true's group that may be the one holding before it."""
+    group = spec.group_of(made_true.predicate)
+    assert group is not None
+    known = [c.predicate for c in condition
+             if c.positive and c.predicate in group.members and c.predicate != made_true.predicate]
+    excluded = {c.predicate for c in condition if not c.positive}
+    pool = said_false or [m for m in group.members if m != made_true.predicate]
+    return [m for m in pool if m not in excluded and (not known or m in known)]
+
+
+def _can_fire(b: NetBuilder, takes: list[str]) -> bool:
+    """False when the places a transition needs can never be marked together:
+    X and NOT_X, or two members of one exclusive group (their sum is 1)."""
+    needed = {b.label_of[t] for t in takes if t in b.label_of}
+    for label in needed:
+        positive = label.replace("predicate.NOT_", "predicate.", 1)
+        if label.startswith("predicate.NOT_") and positive in needed:
+            return False
+    return all(len(members & needed) <= 1 for members in b.exclusive_labels)
+
+
+def _arcs_for(b: NetBuilder, condition: ir.Condition, variant: _Variant,
+              extra_tests: Iterable[str] = ()) -> tuple[list[str], list[str]]:
+    """Places taken and given for testing a condition and moving tokens.
 
     A literal both tested and moved is only moved: its token is consumed once.
     """
@@ -100,7 +124,22 @@ def _fire(b: NetBuilder, tid: str, condition: ir.Condition, variant: _Variant,
     targets = [_lit_place(b, dst) for _, dst in variant.moves]
     tests = [p for p in [*extra_tests, *(_lit_place(b, c) for c in condition)]
              if p not in sources]
-    b.connect(tid, [*tests, *sources], [*tests, *targets])
+    return [*tests, *sources], [*tests, *targets]
+
+
+def _fire(b: NetBuilder, label: str, rate: float, origin: Origin, condition: ir.Condition,
+          variant: _Variant, extra_tests: Iterable[str] = ()) -> None:
+    """An exponential transition for one variant, unless it could never fire.
+
+    A variant that needs X and NOT_X (an effect its condition already requires,
+    GK903) is left out: it is dead, and its arcs would break the pair's
+    P-invariant for nothing.
+    """
+    takes, gives = _arcs_for(b, condition, variant, extra_tests)
+    if not _can_fire(b, takes):
+        return
+    tid = b.transition(label, Kind.EXPONENTIAL, rate, origin)
+    b.connect(tid, takes, gives)
 
 
 # -- environment layer --------------------------------------------------------
@@ -111,9 +150,7 @@ def environment_layer(spec: ir.Spec) -> Net:
     for event in spec.events:
         for v in effect_variants(spec, event.condition, event.effects):
             origin = Origin(f"environment event {event.name}{v.note}", event.span)
-            label = f"{event.name}{v.suffix}"
-            tid = b.transition(label, Kind.EXPONENTIAL, event.rate.value, origin)
-            _fire(b, tid, event.condition, v)
+            _fire(b, f"{event.name}{v.suffix}", event.rate.value, origin, event.condition, v)
     return b.build()
 
 
@@ -128,14 +165,35 @@ def executor_layer(spec: ir.Spec, actions: Iterable[str]) -> Net:
         action = spec.action(name)
         running = b.place(action_label(name), action_label(name), 0,
                           Origin(f"action {name} running", action.span))
-        for effect in action.effects:
-            lit = effect.literal
-            for v in effect_variants(spec, action.running, (lit,)):
-                label = f"{name}.{predicate_id(lit.predicate, lit.positive)}{v.suffix}"
-                origin = Origin(f"action {name} achieves {lit}{v.note}", effect.rate.span)
-                tid = b.transition(label, Kind.EXPONENTIAL, effect.rate.value, origin)
-                _fire(b, tid, action.running, v, extra_tests=[running])
+        for unit in effect_units(spec, action):
+            lead = next((e for e in unit if e.literal.positive), unit[0])
+            literals = tuple(e.literal for e in unit)
+            what = ", ".join(str(lit) for lit in literals)
+            for v in effect_variants(spec, action.running, literals):
+                label = f"{name}.{_literal_id(lead.literal)}{v.suffix}"
+                origin = Origin(f"action {name} achieves {what}{v.note}", lead.rate.span)
+                _fire(b, label, lead.rate.value, origin, action.running, v,
+                      extra_tests=[running])
     return b.build()
+
+
+def _literal_id(lit: ir.Literal) -> str:
+    return predicate_id(lit.predicate, lit.positive)
+
+
+def effect_units(spec: ir.Spec, action: ir.Action) -> list[tuple[ir.Effect, ...]]:
+    """Effects that must happen in one firing: those within one exclusive group.
+
+    Each other desired effect is a transition of its own. Within a group,
+    making one member false and another true is one move of the group's token,
+    at the rate of the member made true.
+    """
+    units: dict[str, list[ir.Effect]] = {}
+    for effect in action.effects:
+        group = spec.group_of(effect.literal.predicate)
+        key = f"group {group.name}" if group is not None else f"literal {effect.literal}"
+        units.setdefault(key, []).append(effect)
+    return [tuple(u) for u in units.values()]
 
 
 # -- action coordinator layer -------------------------------------------------
@@ -150,7 +208,9 @@ class _Coordinator:
     def _prefix(self, task: str) -> str:
         n = self.instances.get(task, 0) + 1
         self.instances[task] = n
-        return task if n == 1 else f"{task}_{n}"
+        # '#' cannot occur in a spec name, so an expansion's labels never meet a
+        # declared name's (an action Run_2 beside the second expansion of Run).
+        return task if n == 1 else f"{task}#{n}"
 
     def _control(self, label: str, origin: Origin, initial: int = 0) -> str:
         return self.b.place(self.b.fresh_label(label), None, initial, origin)
@@ -313,7 +373,9 @@ def _builder(spec: ir.Spec, layer_name: str, layer: Layer) -> NetBuilder:
     """
     initial = {predicate_label(p.name, pos): int(p.initial == pos)
                for p in spec.predicates for pos in (True, False)}
-    return NetBuilder(f"{spec.name}.{layer_name}", layer, initial_marking=initial)
+    groups = tuple(frozenset(predicate_label(m, True) for m in g.members) for g in spec.groups)
+    return NetBuilder(f"{spec.name}.{layer_name}", layer, initial_marking=initial,
+                      exclusive_labels=groups)
 
 
 def _actions_of(spec: ir.Spec, root: str) -> list[str]:

@@ -71,11 +71,13 @@ def _actions(net: Net, pos: dict[str, tuple[float, float]], x0: float) -> float:
     """Each action place on a row with its effect transitions to its right."""
     actions = [p for p in net.places if p.label.startswith("action.")]
     effects = [t for t in net.transitions if t.layer is Layer.EXECUTOR]
+    by_action: dict[str, list[Transition]] = {}  # grouped once: layout stays linear
+    for t in effects:
+        by_action.setdefault(t.label.split(".", 1)[0], []).append(t)
     width = 0.0
     y = MARGIN
     for p in actions:
-        name = p.label.removeprefix("action.")
-        mine = [t for t in effects if t.label.split(".", 1)[0] == name]
+        mine = by_action.get(p.label.removeprefix("action."), [])
         pos[p.id] = (x0, y)
         for i, t in enumerate(mine, start=1):
             pos[t.id] = (x0 + i * CELL, y)

@@ -38,7 +38,10 @@ class NetBuilder:
     transitions: dict[str, Transition] = field(default_factory=dict)  # by label
     arcs: dict[tuple[str, str], Arc] = field(default_factory=dict)
     initial_marking: dict[str, int] = field(default_factory=dict)  # by label
+    # The positive places of each exclusive group, by label: at most one is marked.
+    exclusive_labels: tuple[frozenset[str], ...] = ()
     _ids: set[str] = field(default_factory=set)
+    label_of: dict[str, str] = field(default_factory=dict)  # place id -> label
 
     def _fresh_id(self, wanted: str) -> str:
         base = safe_id(wanted)
@@ -52,7 +55,7 @@ class NetBuilder:
         """A label not used yet by any place or transition of this net."""
         candidate, n = wanted, 2
         while candidate in self.places or candidate in self.transitions:
-            candidate, n = f"{wanted}_{n}", n + 1
+            candidate, n = f"{wanted}#{n}", n + 1  # '#' is never part of a spec name
         return candidate
 
     def place(self, label: str, wanted_id: str | None = None, initial: int = 0,
@@ -63,6 +66,7 @@ class NetBuilder:
             return existing.id
         pid = self._fresh_id(wanted_id or label)
         self.places[label] = Place(pid, label, initial, self.layer, origin)
+        self.label_of[pid] = label
         return pid
 
     def transition(self, label: str, kind: Kind, rate: float, origin: Origin,

@@ -134,6 +134,8 @@ def _parse_xml(data: bytes, file: str) -> _Element:
         parser.Parse(data, True)
     except xml.parsers.expat.ExpatError as exc:
         raise _xml_error(exc, parser, positions, file) from None
+    except (LookupError, UnicodeError) as exc:  # an XML declaration naming a bad encoding
+        raise error("GK502", f"cannot decode the file: {exc}", Span.point(file, 1, 1)) from None
     return roots[0]
 
 

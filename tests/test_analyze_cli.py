@@ -7,7 +7,6 @@ import io
 import json
 
 import pytest
-
 from util import run_gkdsl
 
 LEAVE_GOAL = ("specs/goalkeeper.gk", "--root", "LeaveGoal")

@@ -89,7 +89,7 @@ def test_subtask_is_expanded_once_per_call(monkeypatch: pytest.MonkeyPatch) -> N
     net = compile_spec(_rel(GOLDEN / "subtask.gk")).net
     assert net is not None
     calls = [t.label for t in net.transitions if ".call." in t.label]
-    assert calls == ["Day.call.Rest", "Day.call.Rest_2"]
+    assert calls == ["Day.call.Rest", "Day.call.Rest#2"]
     assert [p.label for p in net.places if p.label.startswith("task.")] == ["task.Day",
                                                                             "task.Rest"]
 

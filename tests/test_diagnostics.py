@@ -49,6 +49,9 @@ NO_CASE_FILE = {
     "GK005": "unknown code for `gkdsl explain`: not a compile diagnostic; CLI_CASES below",
     "GK205": "empty effects: never raised -- the grammar requires a literal after "
              "`then` and `effects`, so resolve has no path to it",
+    "GK501": "merge clash: layer labels are unique by construction (expansions are "
+             "labelled T#2, which no spec name can be; tests/data/golden/expansion_names.gk); "
+             "merge() itself is tested in tests/test_merge.py",
     "GK502": "bad PNML: a `gkdsl check` input problem (tests/test_check_cli.py, "
              "tests/test_pnml_read.py)",
     "GK503": "state-space limit: `gkdsl check --max-states` (tests/test_check_cli.py)",
@@ -315,10 +318,6 @@ def test_a_leading_byte_order_mark_is_not_text(tmp_path: Path) -> None:
     assert run_gkdsl("compile", "bom.gk", "-o", "out", cwd=tmp_path).returncode == 0
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "diagnostics.SourceCache.line uses str.splitlines(), which also breaks lines at "
-    "\\f, \\v, \\x1c-\\x1e, \\x85, \\u2028 and \\u2029; lark counts only \\n, so "
-    "after a form feed (whitespace) or a U+2028 in a comment the wrong line is shown"))
 def test_the_line_shown_is_the_line_of_the_span_after_a_form_feed(tmp_path: Path) -> None:
     (tmp_path / "ff.gk").write_text("predicate A\f\n# \u2028 pasted\naction Go { effects A "
                                     "rate -1 }\ntask T { do Go }\nroot T\n", encoding="utf-8")

@@ -43,11 +43,11 @@ FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=CI,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 MUTATED = settings(FUZZ, max_examples=3 * EXAMPLES)  # most mutants stop in the parser: cheap
 
-# Three constructs the generator leaves out because the compiler gets them wrong
-# today; each has a strict xfail below. Set to False once fixed.
-AVOID_NEGATIVE_MEMBER_EFFECT_IN_ACTIONS = True  # layers.executor_layer, see below
-AVOID_EFFECT_ALREADY_REQUIRED = True  # GK903 effects, see below
-AVOID_TWO_MEMBERS_MADE_FALSE = True  # `then not A, not B, C` in one group, see below
+# Three constructs the compiler once got wrong (each pinned by a test below); the
+# generator includes them now. Set one to True to leave it out while hunting.
+AVOID_NEGATIVE_MEMBER_EFFECT_IN_ACTIONS = False  # layers.executor_layer, see below
+AVOID_EFFECT_ALREADY_REQUIRED = False  # GK903 effects, see below
+AVOID_TWO_MEMBERS_MADE_FALSE = False  # `then not A, not B, C` in one group, see below
 
 Draw = Callable[[st.SearchStrategy[Any]], Any]
 
@@ -304,7 +304,7 @@ def test_valid_specs_compile_with_one_token_per_predicate_and_group(
         pytest.fail("a valid spec was refused:\n" + "\n".join(d.message for d in exc.diagnostics)
                     + "\n" + spec.text)
     assert isinstance(unit.net, Net)
-    assert {w.code for w in unit.warnings} <= {"GK901", "GK902", "GK904"}, unit.warnings
+    assert {w.code for w in unit.warnings} <= {"GK901", "GK902", "GK903", "GK904"}, unit.warnings
     assert_predicate_invariants(unit.net, spec.predicates, spec.groups)
     render(unit.net, Format.PNML)
 
@@ -330,9 +330,6 @@ def test_an_invariant_check_that_fails_when_an_effect_is_lost(workdir: Path) -> 
         assert_invariant(lossy, ["predicate.A", "predicate.NOT_A"])
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "layers.executor_layer makes one transition per effect: for `effects not A, B` "
-    "(A, B in one group) the transition for `not A` alone empties the group"))
 def test_action_leaving_one_member_for_another_keeps_the_group(workdir: Path) -> None:
     path = workdir / "leave.gk"
     path.write_text("predicate A = true, B, C\nexclusive G { A, B, C }\n"
@@ -343,9 +340,6 @@ def test_action_leaving_one_member_for_another_keeps_the_group(workdir: Path) ->
     assert_invariant(net, ["predicate.A", "predicate.B", "predicate.C"])
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "an effect its condition already requires (GK903) still gets a transition that "
-    "takes X and NOT_X and gives X back: dead, but y^T C != 0 for the pair"))
 def test_effect_already_required_keeps_the_pair(workdir: Path) -> None:
     path = workdir / "holds.gk"
     path.write_text("predicate A, B\naction Go { running B effects A, B rate 1 }\n"
@@ -356,10 +350,6 @@ def test_effect_already_required_keeps_the_pair(workdir: Path) -> None:
     assert_invariant(unit.net, ["predicate.B", "predicate.NOT_B"])
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "`then not A, not B, C` (one group) moves a token out of both A and B and one into "
-    "C: the transition needs two members to hold, so it is dead, and y^T C != 0 for the "
-    "group; resolve accepts it, layers.effect_variants treats each `not` as a move"))
 def test_event_making_two_members_false_keeps_the_group(workdir: Path) -> None:
     path = workdir / "two.gk"
     path.write_text("predicate A = true, B, C\nexclusive G { A, B, C }\n"
