@@ -212,7 +212,117 @@ def _add_check(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
                    help="dead markings satisfying COND are intended ends, not deadlocks")
 
 
-HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {"check": _check}
+# -- learn ----------------------------------------------------------------------
+def _unit_interval(low_open: bool, high_open: bool) -> Callable[[str], float]:
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+        low_ok = value > 0 if low_open else value >= 0
+        high_ok = value < 1 if high_open else value <= 1
+        if not (low_ok and high_ok):
+            lo, hi = "(" if low_open else "[", ")" if high_open else "]"
+            raise argparse.ArgumentTypeError(f"must be in {lo}0, 1{hi}, got {text}")
+        return value
+    return parse
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {text}")
+    return value
+
+
+def _learn(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl import learn
+    from gkdsl.output import write_all
+    from gkdsl.pipeline import parse_pass, resolve_pass, run
+
+    if args.spec.suffix != ".gk":
+        raise GkError(_cli_error("learn needs a .gk spec: rewards, terminal conditions and "
+                                 "choice points are declared there", str(args.spec)))
+    root = args.root
+    if root is None:
+        spec = run(args.spec, None, (parse_pass, resolve_pass), sources).spec
+        assert spec is not None
+        root = learn.default_root(spec)
+    net, unit = load_net(args.spec, root, sources, args.werror)
+    goal = None if args.goal is None else (_flag_condition(net, args.goal), args.goal)
+    settings = learn.Settings(
+        episodes=args.episodes, repeats=args.repeats, gamma=args.gamma, alpha=args.alpha,
+        epsilon=args.epsilon, seed=args.seed, max_steps=args.max_steps,
+        curve_every=args.curve_every, temperature=args.temperature, runs=args.runs,
+        min_weight=args.min_weight)
+    report = learn.learn_unit(unit, settings, learn.command_line(_argv()), goal,
+                              args.max_states, args.output)
+    if args.output is not None:
+        assert report.spec_text is not None
+        write_all({args.output: report.spec_text})
+    if args.format == "json":
+        print(json.dumps(learn.to_json(report), indent=2))
+    else:
+        print(learn.render_text(report), end="")
+        if args.output is not None:
+            print(f"  wrote {args.output}")
+    return EXIT_OK
+
+
+def _add_learn(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    from gkdsl import learn
+
+    c = sub.add_parser("learn", help="learn choice weights by Q-learning on the decision MDP "
+                       "of a task (GKQ_learning), beside the exact optimum")
+    c.add_argument("spec", type=Path, metavar="SPEC", help="a .gk spec with `reward` lines")
+    c.add_argument("--root", help="task to learn on (default: the innermost task containing "
+                   "every choice point, e.g. BallInterception for the goalkeeper)")
+    c.add_argument("--episodes", type=_positive_int, default=learn.DEFAULT_EPISODES,
+                   help=f"episodes per repeat (default {learn.DEFAULT_EPISODES:,})")
+    c.add_argument("--repeats", type=_positive_int, default=learn.DEFAULT_REPEATS,
+                   help=f"independent runs whose Q-tables are averaged "
+                   f"(default {learn.DEFAULT_REPEATS})")
+    c.add_argument("--gamma", type=_unit_interval(True, True), default=learn.DEFAULT_GAMMA,
+                   help=f"discount per decision, in (0, 1) (default {learn.DEFAULT_GAMMA})")
+    c.add_argument("--alpha", type=_unit_interval(True, False), default=learn.DEFAULT_ALPHA,
+                   help=f"learning rate, in (0, 1]; 1 is equation (3) verbatim "
+                   f"(default {learn.DEFAULT_ALPHA})")
+    c.add_argument("--epsilon", type=_unit_interval(False, False),
+                   default=learn.DEFAULT_EPSILON,
+                   help=f"exploration: a random option with this probability "
+                   f"(default {learn.DEFAULT_EPSILON})")
+    c.add_argument("--seed", type=_bound, default=0, help="seed of every random stream "
+                   "(default 0)")
+    c.add_argument("--temperature", type=_positive_float,
+                   help="write softmax weights at this temperature instead of 1 / "
+                   f"{learn.MIN_WEIGHT:g}")
+    c.add_argument("--max-steps", type=_positive_int, default=learn.DEFAULT_MAX_STEPS,
+                   help=f"decisions per episode before it is cut "
+                   f"(default {learn.DEFAULT_MAX_STEPS:,})")
+    c.add_argument("--curve-every", type=_positive_int, default=learn.DEFAULT_CURVE_EVERY,
+                   help=f"episodes between learning-curve points "
+                   f"(default {learn.DEFAULT_CURVE_EVERY})")
+    c.add_argument("--runs", type=_bound, default=learn.DEFAULT_RUNS,
+                   help=f"simulated episodes per policy for the Monte Carlo check; 0: none "
+                   f"(default {learn.DEFAULT_RUNS:,})")
+    c.add_argument("--min-weight", type=_unit_interval(True, True), default=learn.MIN_WEIGHT,
+                   help=f"weight written for options the policy never picks "
+                   f"(default {learn.MIN_WEIGHT:g})")
+    c.add_argument("--goal", metavar="COND", help="the outcome whose probability is "
+                   "reported; ends episodes (default: the spec's first `terminal`)")
+    c.add_argument("-o", "--output", type=Path, metavar="OUT.gk",
+                   help="write the spec with the learned weights here")
+    c.add_argument("--format", choices=["text", "json"], default="text")
+    c.add_argument("--max-states", type=_positive_int, default=10_000_000,
+                   help="stop with exit 2 past this many markings (default 10,000,000)")
+    c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
+
+
+HANDLERS: dict[str, Callable[[argparse.Namespace, SourceCache], int]] = {
+    "check": _check, "learn": _learn}
 
 
 def add_analysis_commands(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -221,3 +331,4 @@ def add_analysis_commands(sub: argparse._SubParsersAction) -> None:  # type: ign
     _add_check(sub)
     quantitative.add_commands(sub)
     HANDLERS.update(quantitative.HANDLERS)
+    _add_learn(sub)

@@ -8,8 +8,8 @@ marking it solves for the probability of ending in each tangible marking (the
 absorption matrix ``X``), so a tangible marking whose firing enters a vanishing
 marking gets that rate spread over the tangible markings where the immediate
 firings end. Loops of vanishing markings are solved as linear systems (sparse LU
-per strongly connected component), never by enumerating paths; a vanishing
-component that no firing leaves is a timeless trap (GK504).
+per strongly connected component, small ones batched), never by enumerating
+paths; a vanishing component that no firing leaves is a timeless trap (GK504).
 
 On the tangible chain: the long-run distribution (bottom components, absorption
 into each, stationary distribution within each), transient distributions,
@@ -102,47 +102,68 @@ def tangible_chain(graph: ReachabilityGraph, absorbing: np.ndarray | None = None
     edges = _edges(graph, absorbing)
     alive = _alive(graph, edges.keep) if edges.restricted else np.ones(graph.states, dtype=bool)
     keep = edges.keep & alive[graph.src]
-    is_vanishing = edges.vanishing & alive
-    is_tangible = ~edges.vanishing & alive
-    tangible = np.flatnonzero(is_tangible)
-    vanishing = np.flatnonzero(is_vanishing)
-    index = _positions(graph.states, tangible)
-    vindex = _positions(graph.states, vanishing)
-    n, v = tangible.shape[0], vanishing.shape[0]
-
-    src, dst, val = graph.src[keep], graph.dst[keep], edges.value[keep]
-    from_t = is_tangible[src]
-    into_t = is_tangible[dst]
-
-    def block(mask: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> sp.csr_matrix:
-        shape = (n if rows is index else v, n if cols is index else v)
-        return _sparse(rows[src[mask]], cols[dst[mask]], val[mask], *shape)
-
-    r_tt = block(from_t & into_t, index, index)
-    r_tv = block(from_t & ~into_t, index, vindex)
-    p_vt = block(~from_t & into_t, vindex, index)
-    p_vv = block(~from_t & ~into_t, vindex, vindex)
-
-    exits = _absorption(graph, vanishing, p_vv, p_vt)
-    generator = _generator(r_tt + r_tv @ exits)
-    exit_rate = np.bincount(index[src[from_t]], weights=val[from_t], minlength=n).astype(float)
-    initial = _initial(index, vindex, exits, n)
+    tangible = np.flatnonzero(~edges.vanishing & alive)
+    vanishing = np.flatnonzero(edges.vanishing & alive)
+    parts = _Parts.of(graph, keep, edges.value, tangible, vanishing)
+    exits = _absorption(graph, vanishing, parts.p_vv, parts.p_vt)
     value = np.zeros(graph.edges)
-    value[keep] = val
+    value[keep] = edges.value[keep]
     return TangibleChain(
         graph=graph,
-        generator=generator,
-        initial=initial,
+        generator=_generator(parts.r_tt + parts.r_tv @ exits),
+        initial=_initial(parts.index, parts.vindex, exits, tangible.size),
         tangible=tangible,
-        index=index,
+        index=parts.index,
         vanishing=vanishing,
-        vanishing_index=vindex,
-        to_vanishing=r_tv,
-        among_vanishing=p_vv,
+        vanishing_index=parts.vindex,
+        to_vanishing=parts.r_tv,
+        among_vanishing=parts.p_vv,
         exits=exits,
         edge_value=value,
-        exit_rate=exit_rate,
+        exit_rate=parts.exit_rate,
     )
+
+
+@dataclass(frozen=True)
+class _Parts:
+    """The kept edges split by the kinds of their ends: rates out of tangible
+    markings (into tangible or vanishing ones), probabilities out of vanishing ones."""
+
+    index: np.ndarray
+    vindex: np.ndarray
+    r_tt: sp.csr_matrix
+    r_tv: sp.csr_matrix
+    p_vt: sp.csr_matrix
+    p_vv: sp.csr_matrix
+    exit_rate: np.ndarray
+
+    @staticmethod
+    def of(
+        graph: ReachabilityGraph,
+        keep: np.ndarray,
+        value: np.ndarray,
+        tangible: np.ndarray,
+        vanishing: np.ndarray,
+    ) -> _Parts:
+        index = _positions(graph.states, tangible)
+        vindex = _positions(graph.states, vanishing)
+        src, dst, val = graph.src[keep], graph.dst[keep], value[keep]
+        from_t, into_t = index[src] >= 0, index[dst] >= 0
+        n, v = tangible.size, vanishing.size
+
+        def block(mask: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> sp.csr_matrix:
+            shape = (n if rows is index else v, n if cols is index else v)
+            return _sparse(rows[src[mask]], cols[dst[mask]], val[mask], *shape)
+
+        return _Parts(
+            index=index,
+            vindex=vindex,
+            r_tt=block(from_t & into_t, index, index),
+            r_tv=block(from_t & ~into_t, index, vindex),
+            p_vt=block(~from_t & into_t, vindex, index),
+            p_vv=block(~from_t & ~into_t, vindex, vindex),
+            exit_rate=np.bincount(index[src[from_t]], weights=val[from_t], minlength=n),
+        )
 
 
 @dataclass(frozen=True)
@@ -279,7 +300,8 @@ def _absorption(
     The components of the vanishing subgraph form a DAG; a component's level is
     the length of the longest path from it to the tangible markings. Levels are
     solved in order, each from the levels below: single markings (the common
-    case) all at once, loops of vanishing markings by sparse LU.
+    case) all at once, loops of vanishing markings by sparse LU, small loops
+    batched into one block-diagonal LU.
     """
     v, n = p_vt.shape
     if v == 0:
@@ -288,9 +310,9 @@ def _absorption(
     _refuse_traps(graph, vanishing, p_vv, p_vt, count, labels)
     level = _levels(p_vv, count, labels)
     sizes = np.bincount(labels, minlength=count)
-    looped = sizes[labels] > 1
-    # Order: by level, then single markings before loops, loops contiguous.
-    order = np.lexsort((labels, looped, level[labels]))
+    kind = np.where(sizes == 1, _SINGLE, np.where(sizes <= SMALL_LOOP, _SMALL, _LARGE))
+    # Order: by level, then by kind, each component's markings contiguous.
+    order = np.lexsort((labels, kind[labels], level[labels]))
     p = p_vv[order][:, order].tocsr()
     b = p_vt[order].tocsr()
     lv = level[labels[order]]
@@ -299,7 +321,11 @@ def _absorption(
     for k in range(int(lv.max()) + 1):
         end = int(np.searchsorted(lv, k, side="right"))
         below = sp.vstack(blocks, format="csr") if blocks else sp.csr_matrix((0, n))
-        blocks.append(_solve_level(p, b, below, done, end, looped[order], labels[order]))
+        rhs = (b[done:end] + p[done:end, :done] @ below).tocsr()
+        level_kinds = kind[labels[order[done:end]]]
+        blocks.append(
+            _solve_level(p[done:end, done:end], rhs, level_kinds, labels[order[done:end]])
+        )
         done = end
     solved = sp.vstack(blocks, format="csr")
     inverse = np.empty(v, dtype=np.int64)
@@ -307,28 +333,35 @@ def _absorption(
     return solved[inverse].tocsr()
 
 
+# Component kinds, in the order they are laid out within a level.
+_SINGLE, _SMALL, _LARGE = 0, 1, 2
+# Loops of up to this many vanishing markings are solved together, in chunks
+# whose dense block inverses hold about LOOP_CHUNK numbers.
+SMALL_LOOP = 16
+LOOP_CHUNK = 4_000_000
+
+
 def _solve_level(
-    p: sp.csr_matrix,
-    b: sp.csr_matrix,
-    below: sp.csr_matrix,
-    start: int,
-    end: int,
-    looped: np.ndarray,
-    labels: np.ndarray,
+    inner: sp.csr_matrix, rhs: sp.csr_matrix, kinds: np.ndarray, labels: np.ndarray
 ) -> sp.csr_matrix:
-    """Rows start..end of X, given the rows of all lower levels (``below``)."""
-    rhs = (b[start:end] + p[start:end, :start] @ below).tocsr()
-    single = int(np.searchsorted(looped[start:end], True))
+    """The rows of X for one level: (I - P_level)^-1 rhs, where rhs already holds
+    the exits to tangible markings and to lower levels. Components of one level
+    never connect to each other, so P_level is block-diagonal."""
+    small, large = (int(np.searchsorted(kinds, k)) for k in (_SMALL, _LARGE))
     # A single marking may loop on itself (an immediate transition that changes
     # nothing): divide by the probability of leaving.
-    stay = p[start : start + single, start : start + single].diagonal()
-    parts = [sp.diags(1.0 / (1.0 - stay)) @ rhs[:single]]
-    rows = start + single
-    while rows < end:
-        last = int(np.searchsorted(labels[rows:end], labels[rows], side="right")) + rows
-        if not np.all(labels[rows:last] == labels[rows]):  # labels sorted within loops
-            raise AssertionError("vanishing components are not contiguous")
-        parts.append(_solve_loop(p[rows:last, rows:last], rhs[rows - start : last - start]))
+    stay = inner[:small, :small].diagonal()
+    parts = [sp.diags(1.0 / (1.0 - stay)) @ rhs[:small]]
+    if large > small:
+        parts.append(
+            _solve_small_loops(
+                inner[small:large, small:large], rhs[small:large], labels[small:large]
+            )
+        )
+    rows = large
+    while rows < kinds.size:
+        last = int(np.searchsorted(labels[rows:], labels[rows], side="right")) + rows
+        parts.append(_solve_loop(inner[rows:last, rows:last], rhs[rows:last]))
         rows = last
     return sp.vstack(parts, format="csr")
 
@@ -341,6 +374,48 @@ def _solve_loop(inner: sp.csr_matrix, rhs: sp.csr_matrix) -> sp.csr_matrix:
     dense = lu.solve(np.asarray(rhs[:, cols].toarray(), dtype=float))
     rows, at = np.nonzero(dense)
     return sp.csr_matrix((dense[rows, at], (rows, cols[at])), shape=rhs.shape)
+
+
+def _solve_small_loops(
+    inner: sp.csr_matrix, rhs: sp.csr_matrix, labels: np.ndarray
+) -> sp.csr_matrix:
+    """(I - P)^-1 rhs for many small loops at once, P block-diagonal.
+
+    One LU of the whole block-diagonal matrix, solved for ``width`` unit columns
+    (column c has a 1 at the c-th marking of every loop), yields every block's
+    inverse side by side; a sparse product then applies them. Chunked so that
+    the dense solution stays near LOOP_CHUNK numbers.
+    """
+    m = inner.shape[0]
+    first = np.flatnonzero(np.r_[True, labels[1:] != labels[:-1]])
+    width = int(np.max(np.diff(np.r_[first, m])))
+    budget = max(width, LOOP_CHUNK // width)
+    parts = []
+    begin = 0
+    while begin < m:
+        end = int(first[np.searchsorted(first, begin + budget, side="right") - 1])
+        end = m if begin + budget >= m else max(end, begin + 1)
+        inverse = _block_inverse(inner[begin:end, begin:end], labels[begin:end], width)
+        parts.append(inverse @ rhs[begin:end])
+        begin = end
+    return sp.vstack(parts, format="csr")
+
+
+def _block_inverse(inner: sp.csr_matrix, labels: np.ndarray, width: int) -> sp.csr_matrix:
+    m = inner.shape[0]
+    index = np.arange(m)
+    start = np.maximum.accumulate(np.where(np.r_[True, labels[1:] != labels[:-1]], index, 0))
+    size = np.bincount(labels - labels.min())[labels - labels.min()]
+    unit = np.zeros((m, width))
+    unit[index, index - start] = 1.0
+    lu = spla.splu((sp.identity(m, format="csc") - inner).tocsc())
+    z = np.asarray(lu.solve(unit), dtype=float)
+    rows = np.repeat(index, width)
+    offset = np.tile(np.arange(width), m)
+    keep = offset < size[rows]
+    return sp.csr_matrix(
+        (z.ravel()[keep], (rows[keep], start[rows[keep]] + offset[keep])), shape=(m, m)
+    )
 
 
 def _levels(p_vv: sp.csr_matrix, count: int, labels: np.ndarray) -> np.ndarray:

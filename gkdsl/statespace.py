@@ -2,20 +2,21 @@
 
 Design, all of it for speed and memory on nets of millions of markings:
 
-* A marking is *bit-packed*: place p gets a lane of just enough bits for its bound
-  (from a positive sub-invariant, see :func:`place_bounds`), lanes are packed into
-  64-bit words, and the store keeps the words -- one word for most robot nets.
-  Without proven bounds a lane gets the bits its counts need so far plus one, and
-  the layout widens (the index is rebuilt) before a firing could overflow a lane.
+* A marking is *bit-packed*: place p gets a lane of a few bits, lanes are packed
+  into 64-bit words (lanes never straddle words) and the store keeps the words --
+  one word for most robot nets. Lanes start as wide as the fullest initial place
+  and widen, store and index rebuilt, as soon as some enabled firing would
+  overflow one, but never past the bound a positive sub-invariant proves.
 * Firing is word arithmetic: ``word - pre + post`` is exact lane by lane, because
   enabledness rules out borrows and the lane widths rule out carries.
 * The queue is the store itself: states are numbered in discovery order, so the
-  unexplored ones are a contiguous block. Each step takes a chunk of it, unpacks
-  it to small unsigned lanes, tests every (state, transition) pair at once and
-  fires all enabled pairs together.
+  unexplored ones are a contiguous block. Each step takes a chunk of it (about a
+  BFS level), tests every (state, transition) pair at once on the packed words
+  (bit tests folded into one mask per transition) and fires all enabled pairs.
 * Markings are deduplicated by a hash table of state numbers (open addressing,
   linear probing, vectorized over the batch); a hit is confirmed against the stored
-  words, so a hash collision costs time, never correctness.
+  words, so a hash collision costs time, never correctness. Unseen successors
+  claim provisional slots, which deduplicates them without sorting the batch.
 * A BFS tree (parent state, parent transition) is kept: it gives shortest firing
   sequences from state 0, and the pumping sequence of an unbounded net.
 
@@ -52,8 +53,9 @@ _MAX_WIDTH = 62
 _PROGRESS_SECONDS = 0.25
 _TARGET_PAIRS = 1 << 18  # (state, transition) successors per chunk: enough to amortise numpy
 _MAX_CELLS = 1 << 24  # cap on chunk states * (places + transitions * tests)
-_UNPACK_ROWS = 1 << 18  # rows unpacked at a time when the whole store is read
+_UNPACK_ROWS = 1 << 14  # rows unpacked at a time: keeps the temporaries in cache
 _EMPTY = -1
+_NARROW = 64  # below this many new states, check covering path by path
 
 # splitmix64 constants: the multiply mixes upwards, the shifts fold high bits back down,
 # so that the low bits used as the table index depend on every lane.
@@ -180,24 +182,52 @@ class _Layout:
         top = int(self.lane_max.max(initial=0))
         return next(d for d in _LANE_TYPES if top <= np.iinfo(d).max)
 
-    @property
-    def mask(self) -> np.ndarray:
-        return self.lane_max.astype(np.uint64)
-
     def pack(self, counts: np.ndarray) -> np.ndarray:
         """(rows, P) non-negative counts that fit their lanes -> (rows, words) uint64."""
         out = np.zeros((counts.shape[0], self.words), dtype=np.uint64)
         if counts.shape[1]:
             lanes = counts.astype(np.uint64) << self.shift
-            used = np.unique(self.word)
-            out[:, used] = np.bitwise_or.reduceat(lanes, self.starts, axis=1)
+            out[:, np.unique(self.word)] = np.bitwise_or.reduceat(lanes, self.starts, axis=1)
         return out
+
+    @property
+    def tops(self) -> np.ndarray:
+        """(words,) uint64: the top bit of every lane (width-0 lanes have none)."""
+        out = np.zeros(self.words, dtype=np.uint64)
+        wide = self.width > 0
+        top = np.uint64(1) << (self.shift[wide] + (self.width[wide] - 1).astype(np.uint64))
+        np.bitwise_or.at(out, self.word[wide], top)
+        return out
+
+    @property
+    def lanes_mask(self) -> np.ndarray:
+        """(words,) uint64: every bit that belongs to some lane."""
+        out = np.zeros(self.words, dtype=np.uint64)
+        np.bitwise_or.at(out, self.word, self.lane_max.astype(np.uint64) << self.shift)
+        return out
+
+    def covers(self, mine: np.ndarray, theirs: np.ndarray) -> np.ndarray:
+        """Row-wise: every lane of ``mine`` >= the same lane of ``theirs``, on packed words.
+
+        Per lane, with H its top bit and L the bits below: ``(m | H) - (t & L)`` keeps H
+        set iff m's low part >= t's (no borrow leaves the lane), and the top bits
+        decide the rest. No unpacking, so the pumping check stays cheap.
+        """
+        tops, inside = self.tops, self.lanes_mask
+        low = inside & ~tops
+        result = np.ones(mine.shape[0], dtype=bool)
+        for w in range(self.words):
+            m, t = mine[:, w], theirs[:, w]
+            low_ok = (m | tops[w]) - (t & low[w])
+            ge = ((m & ~t) | (~(m ^ t) & low_ok)) & tops[w]
+            result &= ge == tops[w]
+        return result
 
     def unpack(self, words: np.ndarray) -> np.ndarray:
         """(rows, words) uint64 -> (rows, P) counts in the narrowest unsigned dtype."""
         # One word (the usual case) broadcasts; more need a gather of each lane's word.
         source = words[:, :1] if self.words == 1 else np.take(words, self.word, axis=1)
-        lanes = (source >> self.shift) & self.mask
+        lanes = (source >> self.shift) & self.lane_max.astype(np.uint64)
         return lanes.astype(self.lane_type)
 
 
@@ -220,79 +250,216 @@ def _bits(values: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class _Kernel:
-    """Everything the inner loop needs for one layout.
+class _Group:
+    """Tests ``word[w] & mask == value`` on the transitions ``trans``, one per transition.
 
-    The enabling tests are laid out in *slots*: slot k holds the k-th test of every
-    transition (padded with ``lane >= 0``), so enabledness is a few (states, T)
-    gathers ANDed together -- much faster in numpy than a ragged reduceat.
+    A lane that must be full (``lane >= lane_max``) or empty (``lane < 1``) is a pure
+    bit test, so all such tests of a transition on one word fold into one mask.
     """
 
+    word: int
+    trans: np.ndarray | None  # None: every transition, in order
+    mask: np.ndarray  # uint64
+    value: np.ndarray  # uint64
+
+
+@dataclass(frozen=True)
+class _Tester:
+    """Enabling tests on packed words: folded bit tests, then general slots.
+
+    Slot k holds the k-th remaining test of every transition as ``word[col] & mask``
+    (the lane, still shifted) against a shifted threshold, ``>=`` or, flipped, ``<``;
+    padding is ``0 >= 0``. K (states, T) comparisons are much faster in numpy than a
+    ragged per-transition reduction.
+    """
+
+    groups: tuple[_Group, ...]
+    word: np.ndarray  # (K, T) intp
+    mask: np.ndarray  # (K, T) uint64
+    thr: np.ndarray  # (K, T) uint64
+    flip: np.ndarray | None  # (K, T) bool, None when no test is flipped
+    single: bool  # every row is one word: broadcast it instead of gathering columns
+
+    @property
+    def depth(self) -> int:
+        return len(self.groups) + self.word.shape[0]
+
+    def all_hold(self, words: np.ndarray, transitions: int) -> np.ndarray:
+        """(states, T) bool: every test of each transition holds."""
+        result = np.ones((words.shape[0], transitions), dtype=bool) if not self.groups else None
+        for g in self.groups:
+            test = (words[:, g.word : g.word + 1] & g.mask) == g.value
+            if g.trans is None:
+                result = test if result is None else result & test
+            else:
+                if result is None:
+                    result = np.ones((words.shape[0], transitions), dtype=bool)
+                result[:, g.trans] &= test
+        assert result is not None
+        for k in range(self.word.shape[0]):
+            lane = words[:, :1] if self.single else np.take(words, self.word[k], axis=1)
+            test = (lane & self.mask[k]) >= self.thr[k]
+            if self.flip is not None:
+                test ^= self.flip[k]
+            result &= test
+        return result
+
+
+def _tester(layout: _Layout, tests: tuple[np.ndarray, ...], transitions: int) -> _Tester:
+    """Fold the bit tests among (trans, col, thr, upper) and slot the rest."""
+    trans, cols, thr, upper = tests
+    lane_max = layout.lane_max[cols]
+    full = ~upper & (thr == lane_max) & (thr > 0)
+    empty = upper & (thr == 1)
+    # A lane tested both full and empty by one transition would fold into one mask
+    # and lose a test: keep the empty ones of such pairs as general tests.
+    key = trans * max(1, layout.width.size) + cols
+    empty &= ~np.isin(key, key[full])
+    bit = full | empty
+    groups = _groups(layout, trans[bit], cols[bit], full[bit], transitions)
+    rest = ~bit
+    trans, cols, thr, upper = trans[rest], cols[rest], thr[rest], upper[rest]
+    counts = np.bincount(trans, minlength=transitions)
+    depth = int(counts.max(initial=0))
+    slot = np.arange(trans.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    word = np.zeros((depth, transitions), dtype=np.intp)
+    mask = np.zeros((depth, transitions), dtype=np.uint64)
+    shifted = np.zeros((depth, transitions), dtype=np.uint64)
+    flip = np.zeros((depth, transitions), dtype=bool)
+    shift = layout.shift[cols]
+    word[slot, trans] = layout.word[cols]
+    mask[slot, trans] = layout.lane_max[cols].astype(np.uint64) << shift
+    shifted[slot, trans] = thr.astype(np.uint64) << shift
+    flip[slot, trans] = upper
+    return _Tester(groups, word, mask, shifted, flip if flip.any() else None, layout.words == 1)
+
+
+def _groups(
+    layout: _Layout, trans: np.ndarray, cols: np.ndarray, full: np.ndarray, transitions: int
+) -> tuple[_Group, ...]:
+    lane = layout.lane_max[cols].astype(np.uint64) << layout.shift[cols]
+    out: list[_Group] = []
+    for w in np.unique(layout.word[cols]).tolist():
+        here = layout.word[cols] == w
+        mask = np.zeros(transitions, dtype=np.uint64)
+        value = np.zeros(transitions, dtype=np.uint64)
+        np.bitwise_or.at(mask, trans[here], lane[here])
+        np.bitwise_or.at(value, trans[here & full], lane[here & full])
+        if layout.words == 1:
+            out.append(_Group(w, None, mask, value))
+        else:
+            touched = np.flatnonzero(mask)
+            out.append(_Group(w, touched, mask[touched], value[touched]))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class _Overflow:
+    """Which fired (state, transition) pairs would push a lane past its width.
+
+    Firing t from lane value v overflows iff ``v >= lane_max - C[t,p] + 1``: a lane
+    test on the source word, per edge. Thresholds of 1 fold into one bit mask per
+    transition and word; the others are slots (padding ``0 >= 1`` never fires).
+    """
+
+    nonzero: tuple[tuple[int, np.ndarray], ...]  # (word, (T,) mask): any bit set overflows
+    word: np.ndarray  # (K, T) intp
+    mask: np.ndarray  # (K, T) uint64
+    thr: np.ndarray  # (K, T) uint64
+
+    def any(self, source: np.ndarray, t: np.ndarray) -> bool:
+        """Whether firing ``t[i]`` from packed row ``source[i]`` overflows for some i."""
+        for w, mask in self.nonzero:
+            if np.any(source[:, w] & np.take(mask, t)):
+                return True
+        for k in range(self.word.shape[0]):
+            if source.shape[1] == 1:
+                lane = source[:, 0]
+            else:
+                column = np.take(self.word[k], t)
+                lane = np.take_along_axis(source, column[:, None], axis=1)[:, 0]
+            if np.any((lane & np.take(self.mask[k], t)) >= np.take(self.thr[k], t)):
+                return True
+        return False
+
+
+def _overflow(
+    net: Net, layout: _Layout, live: np.ndarray, bounds: np.ndarray | None
+) -> _Overflow | None:
+    """Overflow tests for the lanes narrower than their place's proven bound."""
+    incidence = net.incidence
+    risky = (incidence > 0) & live[:, None]
+    if bounds is not None:
+        risky &= (layout.lane_max < bounds)[None, :]
+    trans, cols = np.nonzero(risky)
+    if not trans.size:
+        return None
+    transitions = len(net.transitions)
+    thr = np.maximum(layout.lane_max[cols] - incidence[trans, cols] + 1, 0)
+    lane = layout.lane_max[cols].astype(np.uint64) << layout.shift[cols]
+    ones = thr == 1
+    nonzero = []
+    for w in np.unique(layout.word[cols[ones]]).tolist():
+        here = ones & (layout.word[cols] == w)
+        mask = np.zeros(transitions, dtype=np.uint64)
+        np.bitwise_or.at(mask, trans[here], lane[here])
+        nonzero.append((w, mask))
+    rest = ~ones
+    trans, cols, thr = trans[rest], cols[rest], thr[rest]
+    counts = np.bincount(trans, minlength=transitions)
+    depth = int(counts.max(initial=0))
+    slot = np.arange(trans.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    word = np.zeros((depth, transitions), dtype=np.intp)
+    mask = np.zeros((depth, transitions), dtype=np.uint64)
+    shifted = np.ones((depth, transitions), dtype=np.uint64)
+    word[slot, trans] = layout.word[cols]
+    mask[slot, trans] = lane[rest]
+    shifted[slot, trans] = thr.astype(np.uint64) << layout.shift[cols]
+    return _Overflow(tuple(nonzero), word, mask, shifted)
+
+
+@dataclass(frozen=True)
+class _Kernel:
+    """Everything the inner loop needs for one layout."""
+
     layout: _Layout
-    slot_cols: np.ndarray  # (K, T) intp
-    slot_thr: np.ndarray  # (K, T) in the lane dtype
-    slot_flip: np.ndarray | None  # (K, T) bool: True for upper tests; None if there are none
+    enabling: _Tester
+    overflow: _Overflow | None  # None: no firing can overflow a lane
     dead: np.ndarray  # (T,) bool under this layout
     pre_words: np.ndarray  # (T, words) uint64
     post_words: np.ndarray
-    rise: np.ndarray  # (P,) int64: most tokens one firing adds to p
 
 
-def _kernel(net: Net, tests: _Tests, layout: _Layout) -> _Kernel:
-    top = layout.lane_max[tests.cols] if tests.cols.size else tests.thr
+def _kernel(net: Net, tests: _Tests, layout: _Layout, bounds: np.ndarray | None) -> _Kernel:
+    transitions = len(net.transitions)
+    top = layout.lane_max[tests.cols]
     # A lower test above its lane's range cannot hold for any stored marking and an
     # upper test above it always holds: exact, because stored counts fit their lanes.
     dead = tests.dead.copy()
     dead[tests.trans[~tests.upper & (tests.thr > top)]] = True
     keep = (tests.thr <= top) & ~dead[tests.trans]
-    live = ~dead
-    rise = np.zeros(len(net.places), dtype=np.int64)
-    if live.any() and net.places:
-        rise = np.maximum(net.incidence[live].max(axis=0), 0)
-    cols, thr, flip = _slots(
-        tests.trans[keep], tests.cols[keep], tests.thr[keep], tests.upper[keep], dead.size
+    enabling = _tester(
+        layout,
+        (tests.trans[keep], tests.cols[keep], tests.thr[keep], tests.upper[keep]),
+        transitions,
     )
+    live = ~dead
+    # Clipping only touches firings that overflow, which are caught and redone wider.
     pre = np.where(live[:, None], np.minimum(net.pre, layout.lane_max), 0)
     post = np.where(live[:, None], np.minimum(net.post, layout.lane_max), 0)
     return _Kernel(
         layout=layout,
-        slot_cols=cols,
-        slot_thr=thr.astype(layout.lane_type),
-        slot_flip=flip if flip.any() else None,
+        enabling=enabling,
+        overflow=_overflow(net, layout, live, bounds),
         dead=dead,
         pre_words=layout.pack(pre),
         post_words=layout.pack(post),
-        rise=rise,
     )
 
 
-def _slots(
-    trans: np.ndarray, cols: np.ndarray, thr: np.ndarray, upper: np.ndarray, transitions: int
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Spread tests sorted by transition into (K, T) slot arrays."""
-    counts = np.bincount(trans, minlength=transitions)
-    depth = int(counts.max(initial=0))
-    slot = np.arange(trans.size) - np.repeat(np.cumsum(counts) - counts, counts)
-    out_cols = np.zeros((depth, transitions), dtype=np.intp)
-    out_thr = np.zeros((depth, transitions), dtype=np.int64)
-    out_flip = np.zeros((depth, transitions), dtype=bool)
-    out_cols[slot, trans], out_thr[slot, trans], out_flip[slot, trans] = cols, thr, upper
-    return out_cols, out_thr, out_flip
-
-
-def _enabled(k: _Kernel, lanes: np.ndarray, transitions: int) -> np.ndarray:
+def _enabled(k: _Kernel, words: np.ndarray, transitions: int) -> np.ndarray:
     """(states, transitions) bool: which transitions each marking enables."""
-    enabled: np.ndarray | None = None
-    for slot in range(k.slot_cols.shape[0]):
-        test = lanes[:, k.slot_cols[slot]] >= k.slot_thr[slot]
-        if k.slot_flip is not None:
-            test ^= k.slot_flip[slot]
-        if enabled is None:
-            enabled = test
-        else:
-            enabled &= test
-    if enabled is None:
-        enabled = np.ones((lanes.shape[0], transitions), dtype=bool)
+    enabled = k.enabling.all_hold(words, transitions)
     if k.dead.any():
         enabled[:, k.dead] = False
     return enabled
@@ -376,7 +543,7 @@ def _matches(store: np.ndarray, held: np.ndarray, rows: np.ndarray) -> np.ndarra
 
 
 class _Index:
-    """Open-addressing hash set of state numbers, kept at most half full."""
+    """Open-addressing hash set of state numbers: a quarter full, half while claiming."""
 
     def __init__(self, bits: int, index_type: type[np.signedinteger]) -> None:
         self.bits = bits
@@ -390,16 +557,17 @@ class _Index:
     def lookup(self, words: np.ndarray, hashes: np.ndarray, store: np.ndarray) -> np.ndarray:
         """The state number of each row, or -1 where the row is not stored."""
         mask = int(self.mask)
-        pos = (hashes & self.mask).astype(np.intp)
+        pos = hashes.view(np.int64) & mask
         # First probe for every row at once, without bookkeeping: most rows end here.
-        held = self.slots[pos]
+        held = np.take(self.slots, pos)
         taken = held != _EMPTY
-        same = _matches(store, held, words) & taken  # an empty slot reads a junk row
-        found = np.where(same, held, _EMPTY).astype(np.int64)
+        same = _matches(store, held, words)
+        same &= taken  # an empty slot read some junk row
+        found = np.where(same, held, self.index_type(_EMPTY))
         who = np.flatnonzero(taken & ~same)
         pos = (pos[who] + 1) & mask
         while who.size:
-            held = self.slots[pos]
+            held = np.take(self.slots, pos)
             taken = held != _EMPTY
             who, pos, held = who[taken], pos[taken], held[taken]
             same = _matches(store, held, np.take(words, who, axis=0))
@@ -410,47 +578,60 @@ class _Index:
 
     def insert(self, ids: np.ndarray, hashes: np.ndarray) -> None:
         """Add state numbers whose rows are known to be absent and pairwise distinct."""
-        pos = (hashes & self.mask).astype(np.intp)
+        pos = hashes.view(np.int64) & int(self.mask)
         ids = ids.astype(self.index_type)
         mask = int(self.mask)
         while ids.size:
-            free = self.slots[pos] == _EMPTY
+            free = np.take(self.slots, pos) == _EMPTY
             fp, fid = pos[free], ids[free]
-            # Rivals for one empty slot: the last write wins, the others probe on.
+            # Rivals for one empty slot: one write wins, the others probe on.
             self.slots[fp] = fid
             won = np.zeros(ids.size, dtype=bool)
-            won[np.flatnonzero(free)[self.slots[fp] == fid]] = True
+            won[np.flatnonzero(free)[np.take(self.slots, fp) == fid]] = True
             ids, pos = ids[~won], (pos[~won] + 1) & mask
+
+    def claim(self, rows: np.ndarray, hashes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Give each distinct row among ``rows`` (none of them stored) a provisional slot.
+
+        Returns ``rep``, the row whose slot row i shares (equal rows share one), and
+        ``where``, that slot. The slots hold ``-(rep + 2)`` until :meth:`settle` puts
+        state numbers there. Deduplicating while inserting saves sorting the batch.
+        """
+        mask = int(self.mask)
+        mark = -2 - np.arange(rows.shape[0], dtype=self.index_type)
+        where = hashes.view(np.int64) & mask
+        rep = self._claim_round(rows, rows, mark, where)
+        who = np.flatnonzero(rep < 0)
+        pos = (where[who] + 1) & mask
+        while who.size:
+            got = self._claim_round(rows, np.take(rows, who, axis=0), mark[who], pos)
+            done = got >= 0
+            rep[who[done]] = got[done]
+            where[who[done]] = pos[done]
+            who, pos = who[~done], (pos[~done] + 1) & mask
+        return rep, where
+
+    def _claim_round(
+        self, rows: np.ndarray, mine: np.ndarray, mark: np.ndarray, pos: np.ndarray
+    ) -> np.ndarray:
+        """One probe: claim empty slots, then match provisional ones. -1 where unresolved."""
+        held = np.take(self.slots, pos)
+        empty = held == _EMPTY
+        self.slots[pos[empty]] = mark[empty]  # rivals for a slot: one write wins
+        owner = -2 - np.take(self.slots, pos)  # a real state (owner < 0) never matches
+        provisional = owner >= 0
+        same = _matches(rows, np.maximum(owner, 0), mine)
+        same &= provisional
+        return np.where(same, owner, -1)
+
+    def settle(self, where: np.ndarray, ids: np.ndarray) -> None:
+        """Replace provisional entries by the state numbers finally given to them."""
+        self.slots[where] = ids
 
 
 def _bits_for(states: int) -> int:
-    """Table size (log2) that keeps ``states`` at most a quarter to a half full."""
-    return max(10, (2 * max(states, 1) - 1).bit_length())
-
-
-def _dedupe(words: np.ndarray, hashes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Group equal rows: (group of each row, earliest row of each group)."""
-    exact = words.shape[1] == 1  # a one-word row is its own exact key: sort that instead
-    keys = words[:, 0] if exact else hashes
-    order = np.argsort(keys)  # unstable is several times faster; firsts are fixed below
-    ordered = keys[order]
-    head = np.ones(order.size, dtype=bool)
-    head[1:] = ordered[1:] != ordered[:-1]
-    group_sorted = np.cumsum(head) - 1
-    firsts = np.minimum.reduceat(order, np.flatnonzero(head))
-    if not exact:
-        rows = np.take(words, order, axis=0)
-        if not _rows_equal(rows, np.take(words, firsts[group_sorted], axis=0)).all():
-            return _dedupe_exact(words)  # two distinct rows share a 64-bit hash: be exact
-    group = np.empty(order.size, dtype=np.intp)
-    group[order] = group_sorted
-    return group, firsts
-
-
-def _dedupe_exact(words: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    rows = np.ascontiguousarray(words).view(np.dtype((np.void, words.shape[1] * 8))).ravel()
-    _, firsts, group = np.unique(rows, return_index=True, return_inverse=True)
-    return group.reshape(-1).astype(np.intp), firsts
+    """Table size (log2) that keeps ``states`` at most a quarter full."""
+    return max(10, (4 * max(states, 1) - 1).bit_length())
 
 
 # -- the explorer ----------------------------------------------------------------
@@ -489,15 +670,18 @@ class _Explorer:
         self.timing = _timing(net.transitions)
         self.bounds = place_bounds(net)
         self.index_type: type[np.signedinteger] = np.int32 if max_states < 2**31 else np.int64
-        self.parent = _Grower(np.int64, fill=_EMPTY)
+        self.parent = _Grower(self.index_type, fill=_EMPTY)
         self.parent_t = _Grower(np.int32, fill=_EMPTY)
         self.outdeg = _Grower(np.int32)
         self.vanishing = _Grower(np.bool_)
         self.dst: list[np.ndarray] = []
         self.fired: list[np.ndarray] = []
+        # Fired transitions wait in the narrowest type until the graph is assembled.
+        self.fired_type = np.int16 if self.transitions < 2**15 else np.int32
         self.n = 0
         self.edges = 0
         self.expanded = 0
+        self.footprint = 0
         # Covering an ancestor proves unboundedness only if more tokens never disable.
         self.monotone = (
             self.bounds is None
@@ -505,8 +689,11 @@ class _Explorer:
             and not (semantics is Semantics.GSPN and self.timing.immediate.any())
         )
         m0 = self._initial()
-        self.colmax = m0.copy()
-        self.kernel = _kernel(net, self.tests, self._fitting_layout())
+        # Lanes start as wide as the fullest initial place (tokens tend to move between
+        # places rather than multiply) and widen on demand, never beyond the proven bound.
+        self.cap = _bits(self.bounds) if self.bounds is not None else np.full(m0.size, _MAX_WIDTH)
+        widths = np.minimum(max(1, int(m0.max(initial=0)).bit_length()), self.cap)
+        self.kernel = _kernel(net, self.tests, _layout(widths), self.bounds)
         self.store = _Grower(np.uint64, self.kernel.layout.words)
         self.index = _Index(_bits_for(1), self.index_type)
         self._append(self.kernel.layout.pack(m0[None, :]), np.array([_EMPTY]), np.array([_EMPTY]))
@@ -521,31 +708,21 @@ class _Explorer:
             raise _too_many_tokens()
         return np.array(counts, dtype=np.int64)
 
-    def _fitting_layout(self) -> _Layout:
-        """Lanes wide enough that no enabled firing from a stored marking overflows."""
-        if self.bounds is not None:
-            return _layout(_bits(self.bounds))
-        widths = _bits(self.colmax)
-        while True:  # wider lanes can make more transitions live, and so raise the rise
-            rise = _kernel(self.net, self.tests, _layout(widths)).rise
-            need = self.colmax + rise
-            if need.size and int(need.max()) >= _TOKEN_CEILING:
-                raise _too_many_tokens()
-            # One spare bit doubles the headroom, so that widening stays rare.
-            wider = np.maximum(widths, np.minimum(_bits(need) + 1, _MAX_WIDTH))
-            if np.array_equal(wider, widths):
-                return _layout(widths)
-            widths = wider
-
-    def _widen_if_needed(self, new_lanes: np.ndarray) -> None:
-        if self.bounds is not None:
-            return  # the lanes already hold every reachable count
-        seen = new_lanes.max(axis=0, initial=0).astype(np.int64)
-        self.colmax = np.maximum(self.colmax, seen)
-        if not np.any(self.colmax + self.kernel.rise > self.kernel.layout.lane_max):
-            return
+    def _widen(self, source: np.ndarray, t: np.ndarray) -> None:
+        """Give the lanes that some firing of ``t`` from ``source`` overflows room for it."""
         old = self.kernel.layout
-        self.kernel = _kernel(self.net, self.tests, self._fitting_layout())
+        need = np.zeros(self.places, dtype=np.int64)
+        for lo in range(0, t.size, _UNPACK_ROWS):  # bounded temporaries
+            after = old.unpack(source[lo : lo + _UNPACK_ROWS]).astype(np.int64)
+            after += self.net.incidence[t[lo : lo + _UNPACK_ROWS]]
+            need = np.maximum(need, after.max(axis=0, initial=0))
+        if int(need.max(initial=0)) >= _TOKEN_CEILING:
+            raise _too_many_tokens()
+        grow = need > old.lane_max
+        widths = old.width.copy()
+        # Doubling keeps the number of re-packings logarithmic in the counts.
+        widths[grow] = np.minimum(np.maximum(2 * widths[grow], _bits(need[grow])), self.cap[grow])
+        self.kernel = _kernel(self.net, self.tests, _layout(widths), self.bounds)
         store = _Grower(np.uint64, self.kernel.layout.words)
         store.reserve(self.n)
         for lo in range(0, self.n, _UNPACK_ROWS):
@@ -574,7 +751,8 @@ class _Explorer:
     def _chunk_size(self, lo: int) -> int:
         degree = max(1.0, self.edges / max(lo, 1))
         by_pairs = int(_TARGET_PAIRS / degree)
-        cells = self.places + self.transitions * (1 + self.kernel.slot_cols.shape[0])
+        k = self.kernel
+        cells = self.places + self.transitions * (1 + k.enabling.depth)
         return max(64, min(by_pairs, _MAX_CELLS // max(1, cells)))
 
     def step(self, lo: int) -> int:
@@ -582,12 +760,16 @@ class _Explorer:
         hi = min(self.n, lo + self._chunk_size(lo))
         self.expanded = hi
         k = self.kernel
-        enabled = _enabled(k, k.layout.unpack(self.store.data[lo:hi]), self.transitions)
+        chunk = self.store.data[lo:hi]
+        enabled = _enabled(k, chunk, self.transitions)
         self.vanishing.data[lo:hi] = _select(enabled, self.timing, self.semantics)
-        self.outdeg.data[lo:hi] = np.count_nonzero(enabled, axis=1)
         s_loc, t = _pairs(enabled)
         src = s_loc + lo if hi < 2**31 else s_loc.astype(np.int64) + lo
         words = np.take(self.store.data, src, axis=0)
+        if k.overflow is not None and k.overflow.any(words, t):
+            self._widen(words, t)
+            return lo  # expand the same chunk again in the wider layout
+        self.outdeg.data[lo:hi] = np.count_nonzero(enabled, axis=1)
         words -= np.take(k.pre_words, t, axis=0)
         words += np.take(k.post_words, t, axis=0)
         hashes = _hash(words)
@@ -595,8 +777,8 @@ class _Explorer:
         fresh = np.flatnonzero(dst == _EMPTY)
         if fresh.size:
             self._admit(fresh, words, hashes, dst, src, t)
-        self.dst.append(dst.astype(self.index_type))
-        self.fired.append(t.astype(np.int32))
+        self.dst.append(dst)
+        self.fired.append(t.astype(self.fired_type))
         self.edges += dst.size
         self._report()
         return hi
@@ -611,28 +793,33 @@ class _Explorer:
         t: np.ndarray,
     ) -> None:
         """Number the unseen successors in order of first appearance and store them."""
-        group, firsts = _dedupe(np.take(words, fresh, axis=0), hashes[fresh])
-        first_pos = fresh[firsts]
-        order = np.argsort(first_pos)  # distinct values: no need for a stable sort
-        number = np.empty(order.size, dtype=np.int64)
-        number[order] = self.n + np.arange(order.size)
-        dst[fresh] = number[group]
-        found = self.n + order.size
+        if 2 * (self.n + fresh.size) > self.index.slots.size:
+            # Room for every fresh row to be distinct: probing needs free slots to stop.
+            self._reindex(_bits_for(self.n + fresh.size // 2))
+        rep, where = self.index.claim(np.take(words, fresh, axis=0), hashes[fresh])
+        everyone = np.arange(fresh.size)
+        reps = np.flatnonzero(rep == everyone)
+        # The table picked some member of each group; BFS order needs the earliest.
+        earliest = np.full(fresh.size, fresh.size, dtype=np.intp)
+        np.minimum.at(earliest, rep, everyone)
+        order = np.argsort(earliest[reps])  # distinct values: no need for a stable sort
+        reps = reps[order]
+        found = self.n + reps.size
         if found > self.max_states:
             raise _limit(self.max_states, found, self.expanded)
-        first_pos = first_pos[order]
+        ids = np.arange(self.n, found, dtype=self.index_type)
+        number = np.empty(fresh.size, dtype=self.index_type)
+        number[reps] = ids
+        dst[fresh] = number[rep]
+        self.index.settle(where[reps], ids)
+        first_pos = fresh[earliest[reps]]
         new_words = np.take(words, first_pos, axis=0)
         start = self.n
         self._append(new_words, src[first_pos], t[first_pos])
-        if 2 * self.n > self.index.slots.size:
+        if 4 * self.n > self.index.slots.size:  # keep lookups short: at most a quarter full
             self._reindex(_bits_for(self.n))
-        else:
-            self.index.insert(np.arange(start, self.n), hashes[first_pos])
-        if self.monotone or self.bounds is None:
-            new_lanes = self.kernel.layout.unpack(new_words)
-            if self.monotone:
-                self._check_pumping(start, new_lanes)
-            self._widen_if_needed(new_lanes)
+        if self.monotone:
+            self._check_pumping(start, new_words)
 
     def _report(self) -> None:
         if self.progress is None:
@@ -647,20 +834,38 @@ class _Explorer:
     def _check_pumping(self, lo: int, mine: np.ndarray) -> None:
         """GK505 if a new marking covers one on its tree path (then the path pumps).
 
-        Markings of distinct states differ, so covering is strict covering.
+        Markings of distinct states differ, so covering is strict covering. Many new
+        states: walk all their paths up together, one ancestor generation per numpy
+        step. Few (deep, narrow graphs): list each path and compare it in one step, so
+        that the numpy calls do not grow with the depth.
         """
+        if mine.shape[0] < _NARROW:
+            for i in range(mine.shape[0]):
+                self._check_path(lo + i, mine[i : i + 1])
+            return
         layout, parent = self.kernel.layout, self.parent.data
         who = np.arange(mine.shape[0])
-        anc = parent[lo : lo + mine.shape[0]].copy()
+        anc = parent[lo : lo + mine.shape[0]].astype(np.int64)
         while who.size:
-            theirs = layout.unpack(np.take(self.store.data, anc, axis=0))
-            above = np.all(mine[who] >= theirs, axis=1)
+            above = layout.covers(np.take(mine, who, axis=0), np.take(self.store.data, anc, axis=0))
             if above.any():
                 i = int(np.argmax(above))
                 raise self._pumping_error(lo + int(who[i]), int(anc[i]))
-            anc = parent[anc]
+            anc = parent[anc].astype(np.int64)
             up = anc != _EMPTY
             who, anc = who[up], anc[up]
+
+    def _check_path(self, state: int, mine: np.ndarray) -> None:
+        parent = self.parent.data
+        path: list[int] = []
+        a = int(parent[state])
+        while a != _EMPTY:
+            path.append(a)
+            a = int(parent[a])
+        theirs = np.take(self.store.data, path, axis=0)
+        above = self.kernel.layout.covers(np.broadcast_to(mine, theirs.shape), theirs)
+        if above.any():
+            raise self._pumping_error(state, path[int(np.argmax(above))])
 
     def _pumping_error(self, state: int, ancestor: int) -> GkError:
         both = self.kernel.layout.unpack(self.store.data[[state, ancestor]]).astype(np.int64)
@@ -703,12 +908,15 @@ class _Explorer:
 
     def _graph(self) -> ReachabilityGraph:
         n = self.n
+        # Bytes held per state by the exploration (packed store, index, tree, flags),
+        # as allocated, for the benchmarks.
+        held = (self.store, self.parent, self.parent_t, self.outdeg, self.vanishing)
+        self.footprint = sum(g.data.nbytes for g in held) + self.index.slots.nbytes
         markings = self._markings()
         self.store = _Grower(np.uint64, 1)  # let the packed store go before edges are joined
         src = np.repeat(np.arange(n, dtype=np.int64), self.outdeg.data[:n])
-        dst = np.concatenate(self.dst, dtype=np.int64) if self.dst else np.zeros(0, np.int64)
-        self.dst = []
-        fired = np.concatenate(self.fired) if self.fired else np.zeros(0, np.int32)
+        dst = _join(self.dst, self.edges, np.int64)
+        fired = _join(self.fired, self.edges, np.int32)
         return ReachabilityGraph(
             net=self.net,
             semantics=self.semantics,
@@ -717,9 +925,21 @@ class _Explorer:
             dst=dst,
             transition=fired,
             vanishing=self.vanishing.data[:n].copy(),
-            parent=self.parent.data[:n].copy(),
+            parent=self.parent.data[:n].astype(np.int64),
             parent_transition=self.parent_t.data[:n].copy(),
         )
+
+
+def _join(chunks: list[np.ndarray], size: int, dtype: type) -> np.ndarray:
+    """Concatenate and empty ``chunks``, freeing each as it is copied (a lower peak)."""
+    out: np.ndarray = np.empty(size, dtype=dtype)
+    at = 0
+    chunks.reverse()
+    while chunks:
+        part = chunks.pop()
+        out[at : at + part.size] = part
+        at += part.size
+    return out
 
 
 # -- traces and errors -------------------------------------------------------------------
@@ -803,6 +1023,17 @@ def _too_many_tokens() -> GkError:
     )
 
 
+def _validate(net: Net) -> None:
+    """Negative counts would wrap around in the unsigned lanes: refuse them."""
+    place = next((p for p in net.places if p.initial < 0), None)
+    if place is not None:
+        where = place.origin.span if place.origin else None
+        raise error("GK502", f"place '{place.label}' has a negative initial marking", where)
+    arc = next((a for a in net.arcs if a.weight < 0), None)
+    if arc is not None:
+        raise error("GK502", f"the arc {arc.source} -> {arc.target} has a negative weight")
+
+
 def build_graph(
     net: Net,
     semantics: Semantics = Semantics.PT,
@@ -819,4 +1050,5 @@ def build_graph(
     """
     if max_states < 1:
         raise _limit(max_states, 1, 0)
+    _validate(net)
     return _Explorer(net, semantics, max_states, progress).run()
