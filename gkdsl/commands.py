@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import json
 import sys
 import time
@@ -252,6 +253,8 @@ def _learn(args: argparse.Namespace, sources: SourceCache) -> int:
         assert spec is not None
         root = learn.default_root(spec)
     net, unit = load_net(args.spec, root, sources, args.werror)
+    if args.reward:
+        unit = _with_rewards(unit, args.reward)
     goal = None if args.goal is None else (_flag_condition(net, args.goal), args.goal)
     settings = learn.Settings(
         episodes=args.episodes, repeats=args.repeats, gamma=args.gamma, alpha=args.alpha,
@@ -270,6 +273,44 @@ def _learn(args: argparse.Namespace, sources: SourceCache) -> int:
         if args.output is not None:
             print(f"  wrote {args.output}")
     return EXIT_OK
+
+
+def _with_rewards(unit: object, texts: list[str]) -> object:
+    """The unit with its spec's rewards replaced by --reward 'V when C' flags."""
+    from dataclasses import replace
+
+    from gkdsl import ir
+    from gkdsl.pipeline import Unit
+
+    assert isinstance(unit, Unit) and unit.spec is not None
+    known = {p.name for p in unit.spec.predicates}
+    rewards = []
+    for text in texts:
+        span = _argv_span_of(text)
+        value_text, sep, cond_text = text.partition(" when ")
+        try:
+            value = float(value_text)
+        except ValueError:
+            value = math.nan
+        if not sep or not math.isfinite(value) or value == 0:
+            raise GkError(_cli_error(f"--reward takes 'VALUE when CONDITION' with a nonzero "
+                                     f"number, got '{text}'", text))
+        literals = []
+        for part in (p.strip() for p in cond_text.split(",")):
+            name = part.removeprefix("not ").strip()
+            if name not in known:
+                raise GkError(_cli_error(f"no predicate named '{name}'", name, "GK101"))
+            assert span is not None
+            literals.append(ir.Literal(name, not part.startswith("not "), span))
+        assert span is not None
+        rewards.append(ir.Reward(value, tuple(literals), span))
+    return replace(unit, spec=replace(unit.spec, rewards=tuple(rewards)))
+
+
+def _argv_span_of(text: str) -> Span | None:
+    line = " ".join(["gkdsl", *_argv()])
+    col = line.rfind(text) + 1
+    return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if col > 0 else None
 
 
 def _add_learn(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -311,6 +352,9 @@ def _add_learn(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     c.add_argument("--min-weight", type=_unit_interval(True, True), default=learn.MIN_WEIGHT,
                    help=f"weight written for options the policy never picks "
                    f"(default {learn.MIN_WEIGHT:g})")
+    c.add_argument("--reward", action="append", metavar="'V when C'",
+                   help="use these rewards instead of the spec's (repeatable), e.g. "
+                   "--reward '100 when GKHasBall'")
     c.add_argument("--goal", metavar="COND", help="the outcome whose probability is "
                    "reported; ends episodes (default: the spec's first `terminal`)")
     c.add_argument("-o", "--output", type=Path, metavar="OUT.gk",

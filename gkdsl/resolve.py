@@ -110,6 +110,14 @@ def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = 
     return ir.Number(number, value.span)
 
 
+def _reward_value(scope: _Scope, value: ast.Value) -> float:
+    """Rewards may be negative (a penalty, e.g. for a goal against) but not zero."""
+    if not value.is_name and value.text.startswith("-"):
+        magnitude = ast.Value(value.text[1:], value.span, is_name=False)
+        return -_number(scope, magnitude, "reward").value
+    return _number(scope, value, "reward").value
+
+
 # -- conditions ---------------------------------------------------------------
 def _literal(scope: _Scope, lit: ast.Literal) -> ir.Literal | None:
     name = lit.name.text
@@ -462,7 +470,7 @@ def resolve(modules: tuple[ast.Module, ...]) -> tuple[ir.Spec, tuple[Diagnostic,
     root, root_span = _root(scope, main)
     terminals = tuple(_condition(scope, t.condition, gindex, "terminal condition")
                       for t in items if isinstance(t, ast.Terminal))
-    rewards = tuple(ir.Reward(_number(scope, r.value, "reward").value,
+    rewards = tuple(ir.Reward(_reward_value(scope, r.value),
                               _condition(scope, r.condition, gindex, "reward"), r.span)
                     for r in items if isinstance(r, ast.Reward))
     checks = _checks(scope, list(main.items), gindex)

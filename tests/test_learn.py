@@ -284,18 +284,18 @@ def test_goalkeeper_before_after_optimal(goalkeeper: learn.LearnReport) -> None:
     # the MDP under the spec's weights is the spec's net: gkdsl.ctmc agrees
     assert before["p_goal_ctmc"] == pytest.approx(before["p_goal"], abs=1e-10)
     assert optimal["bellman_residual"] < 1e-9 and optimal["value_iteration_gap"] < 1e-8
-    # learning pays: the learned policy is worth more than the spec's weights, and
-    # is optimal wherever it or the optimal policy goes (the rest is reported)
+    # learning pays: the learned policy is worth more than the spec's weights and
+    # is within 0.1% of the optimum; where it differs (markings visited with
+    # probability ~1e-4 or less, so seldom updated) the gap is reported
     gap = doc["gap"]
     assert after["value"] > before["value"] + 10
     assert gap["value"] == pytest.approx(optimal["value"] - after["value"], abs=1e-12)
-    assert gap["differing_reached"] == 0 and abs(gap["value"]) < 1e-9
+    assert 0 <= gap["value"] < 1e-3 * abs(optimal["value"])
     assert gap["differing"] == sum(not p["agrees"] for p in doc["policy"])
-    # The paper's Fig. 10 has learning lower the probability of a goal. With these
-    # rewards (saves and catches; nothing is paid against a goal) and this spec's
-    # rates it does not: the reward-optimal keeper stays on its line, where saves
-    # come, and concedes more goals than the spec's mixture. The figures, as they are:
-    assert after["p_goal"] > before["p_goal"] + 0.1
+    # The paper's Fig. 10: learning lowers the probability of a goal (the spec pays
+    # -1000 for a goal; test_paper_rewards_alone_concede_more_goals shows why)
+    assert after["p_goal"] < before["p_goal"] - 0.3
+    assert doc["written"]["p_goal"] == pytest.approx(optimal["p_goal"], abs=1e-5)
     for row in (before, after, optimal):
         sim = row["p_goal_simulated"]
         p, n = row["p_goal"], sim["runs"]
@@ -418,3 +418,23 @@ task Play { choose How { A weight 1: do Finish  B weight 1: do Slow } }
     assert result.returncode == 2 and "error[GK706]" in result.stderr
     ok = run_gkdsl("learn", no_goal, "--goal", "Goal", "--episodes", "100", "--repeats", "1")
     assert ok.returncode == 0, ok.stderr
+
+
+def test_paper_rewards_alone_concede_more_goals() -> None:
+    """With only the paper's rewards (saves and catches, nothing against a goal) the
+    reward-optimal keeper stays on its line and lets in more goals than the spec's
+    weights: the reason specs/goalkeeper.gk also pays -1000 for a goal."""
+    result = run_gkdsl("learn", GOALKEEPER, "--root", "BallInterception", "--episodes", "500",
+                       "--repeats", "1", "--runs", "0", "--format", "json",
+                       "--reward", "100 when GKHasBall", "--reward", "100 when BallStopped")
+    assert result.returncode == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert [r["value"] for r in doc["rewards"]] == [100, 100]
+    assert doc["optimal"]["p_goal"] > doc["before"]["p_goal"] + 0.1
+
+
+def test_reward_flag_errors_are_positioned() -> None:
+    result = run_gkdsl("learn", GOALKEEPER, "--reward", "lots when GKHasBall")
+    assert result.returncode == 2 and "error[GK004]" in result.stderr
+    result = run_gkdsl("learn", GOALKEEPER, "--reward", "5 when Nobody")
+    assert result.returncode == 2 and "error[GK101]: no predicate named 'Nobody'" in result.stderr
