@@ -120,6 +120,7 @@ def _build_parser() -> _Parser:
     e.add_argument("code", nargs="?")
 
     from gkdsl import commands  # late: analysis commands pull in numpy and scipy
+    commands.add_set_flag(c)
     commands.add_analysis_commands(sub)
     return p
 
@@ -130,7 +131,7 @@ def _compile(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.pipeline import compile_spec
 
     try:
-        unit = compile_spec(args.spec, args.root, sources)
+        unit = compile_spec(args.spec, args.root, sources, args.set)
     except GkError as exc:
         raise GkError(*(_on_command_line(d, args) for d in exc.diagnostics)) from None
     if _report_warnings(unit.warnings, sources, args.werror):

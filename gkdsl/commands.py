@@ -7,7 +7,7 @@ import json
 import math
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -45,13 +45,14 @@ def _bound(text: str) -> int:
 
 # -- targets: a spec or a PNML file ---------------------------------------------
 def load_net(target: Path, root: str | None, sources: SourceCache,
-             werror: bool = False) -> tuple[Net, object]:
+             werror: bool = False, constants: Sequence[tuple[str, float]] = ()
+             ) -> tuple[Net, object]:
     """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
     from gkdsl.pipeline import compile_spec
     from gkdsl.pnml_read import read_pnml
 
     if target.suffix == ".gk":
-        unit = compile_spec(target, root, sources)
+        unit = compile_spec(target, root, sources, constants)
         for w in unit.warnings:
             from gkdsl.diagnostics import render
             print(render(w, sources), file=sys.stderr)
@@ -62,7 +63,27 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
         return unit.net, unit
     if root is not None:
         raise GkError(_cli_error("--root applies to .gk specs, not to PNML files", "--root"))
+    if constants:
+        raise GkError(_cli_error("--set applies to .gk specs, not to PNML files", "--set"))
     return read_pnml(target), target
+
+
+def constant_setting(text: str) -> tuple[str, float]:
+    """NAME=VALUE for --set."""
+    name, sep, value = text.partition("=")
+    try:
+        number = float(value)
+    except ValueError:
+        number = math.nan
+    if not sep or not name.strip() or not math.isfinite(number):
+        raise argparse.ArgumentTypeError(f"'{text}' is not NAME=NUMBER")
+    return name.strip(), number
+
+
+def add_set_flag(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--set", type=constant_setting, action="append", default=[],
+                        metavar="NAME=VALUE",
+                        help="override a `const` of the spec (repeatable), e.g. --set shot=0.5")
 
 
 def _cli_error(message: str, culprit: str | None = None, code: str = "GK004") -> Diagnostic:
@@ -140,7 +161,7 @@ def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
 
     from gkdsl import check as checking
 
-    net, unit = load_net(target_path, args.root, sources, args.werror)
+    net, unit = load_net(target_path, args.root, sources, args.werror, args.set)
     if isinstance(unit, Path):
         target = checking.target_from_net(net, str(target_path))
     else:
@@ -192,6 +213,7 @@ def _add_check(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     c.add_argument("targets", type=Path, nargs="+", metavar="TARGET",
                    help="a .gk spec or a PNML file (PIPE or ISO); several are checked in turn")
     c.add_argument("--root", help="task to build instead of the spec's root")
+    add_set_flag(c)
     c.add_argument("--semantics", choices=[s.value for s in Semantics], default="gspn",
                    help="gspn: immediate transitions first (default); pt: plain firing")
     c.add_argument("--max-states", type=_positive_int, default=10_000_000,
@@ -252,7 +274,7 @@ def _learn(args: argparse.Namespace, sources: SourceCache) -> int:
         spec = run(args.spec, None, (parse_pass, resolve_pass), sources).spec
         assert spec is not None
         root = learn.default_root(spec)
-    net, unit = load_net(args.spec, root, sources, args.werror)
+    net, unit = load_net(args.spec, root, sources, args.werror, args.set)
     if args.reward:
         unit = _with_rewards(unit, args.reward)
     goal = None if args.goal is None else (_flag_condition(net, args.goal), args.goal)
@@ -318,6 +340,7 @@ def _add_learn(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
     c = sub.add_parser("learn", help="learn choice weights by Q-learning on the decision MDP "
                        "of a task (GKQ_learning), beside the exact optimum")
+    add_set_flag(c)
     c.add_argument("spec", type=Path, metavar="SPEC", help="a .gk spec with `reward` lines")
     c.add_argument("--root", help="task to learn on (default: the innermost task containing "
                    "every choice point, e.g. BallInterception for the goalkeeper)")

@@ -7,7 +7,7 @@ result (the IR, the layer nets, the merged net) can be inspected by tests.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -31,6 +31,7 @@ class Unit:
     warnings: tuple[Diagnostic, ...] = ()
     layers: Layers | None = None
     net: Net | None = None
+    constants: tuple[tuple[str, float], ...] = ()  # --set overrides of `const`s
 
     @property
     def stem(self) -> str:
@@ -44,7 +45,7 @@ def parse_pass(u: Unit) -> Unit:
 
 
 def resolve_pass(u: Unit) -> Unit:
-    spec, warnings = resolve(u.modules)
+    spec, warnings = resolve(u.modules, u.constants)
     return replace(u, spec=spec, warnings=warnings)
 
 
@@ -74,14 +75,17 @@ COMPILE: tuple[Pass, ...] = (parse_pass, resolve_pass, layers_pass, merge_pass, 
 
 
 def run(path: str | Path, root: str | None = None, passes: tuple[Pass, ...] = COMPILE,
-        sources: SourceCache | None = None) -> Unit:
-    unit = Unit(Path(path), root, sources if sources is not None else SourceCache())
+        sources: SourceCache | None = None,
+        constants: Sequence[tuple[str, float]] = ()) -> Unit:
+    unit = Unit(Path(path), root, sources if sources is not None else SourceCache(),
+                constants=tuple(constants))
     for step in passes:
         unit = step(unit)
     return unit
 
 
 def compile_spec(path: str | Path, root: str | None = None,
-                 sources: SourceCache | None = None) -> Unit:
+                 sources: SourceCache | None = None,
+                 constants: Sequence[tuple[str, float]] = ()) -> Unit:
     """Parse, resolve, build layers, merge and lay out; raises GkError."""
-    return run(path, root, COMPILE, sources)
+    return run(path, root, COMPILE, sources, constants)

@@ -8,7 +8,7 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from gkdsl.commands import COMMAND_LINE, EXIT_OK, _argv, _positive_int, load_net
+from gkdsl.commands import COMMAND_LINE, EXIT_OK, _argv, _positive_int, add_set_flag, load_net
 from gkdsl.diagnostics import SourceCache
 from gkdsl.net import Net
 from gkdsl.source import Span
@@ -36,7 +36,7 @@ def _analyze(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl import analyze as analysis
     from gkdsl.measures import parse_measure
 
-    net, unit = load_net(args.target, args.root, sources, args.werror)
+    net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
     texts = args.measure or default_measures(unit, net)
     measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
     report = analysis.analyze(net, str(args.target), measures, args.time or (),
@@ -64,6 +64,7 @@ def target_arguments(c: argparse.ArgumentParser) -> None:
     c.add_argument("--max-states", type=_positive_int, default=10_000_000,
                    help="stop with exit 2 past this many markings (default 10,000,000)")
     c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
+    add_set_flag(c)
 
 
 def _add_analyze(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -85,7 +86,7 @@ def _simulate(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.simulate import simulate
     from gkdsl.simulation import DEFAULT_HORIZON, estimate
 
-    net, unit = load_net(args.target, args.root, sources, args.werror)
+    net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
     horizon = args.horizon or DEFAULT_HORIZON
@@ -158,7 +159,7 @@ def _sweep(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.output import write_all
     from gkdsl.sweep import SweepRow, options_of, plot_png, to_csv, weights_at, with_choice_weights
 
-    net, unit = load_net(args.target, args.root, sources, args.werror)
+    net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
     options = options_of(net, args.choice)
     swept = args.option or next(iter(options))
     fixed = dict(args.fix or ())

@@ -8,7 +8,7 @@ are reported together; warnings are returned beside the spec.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from gkdsl import ast, ir
@@ -26,6 +26,7 @@ class _Scope:
     """Declarations by name, and the diagnostics found so far."""
 
     decls: dict[str, ast.Item] = field(default_factory=dict)
+    overrides: dict[str, float] = field(default_factory=dict)  # --set NAME=VALUE
     errors: list[Diagnostic] = field(default_factory=list)
     warnings: list[Diagnostic] = field(default_factory=list)
     used: set[str] = field(default_factory=set)
@@ -90,6 +91,8 @@ def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = 
                       f"not a number, but is used as {what}", value.span)
             return ir.Number(1.0, value.span)
         scope.used.add(value.text)
+        if value.text in scope.overrides:  # the command line's value wins
+            return ir.Number(scope.overrides[value.text], value.span)
         if value.text in seen:
             scope.err("GK103", f"constant '{value.text}' is defined in terms of itself",
                       value.span)
@@ -446,12 +449,17 @@ def _warn_unused(scope: _Scope, items: list[ast.Item], tasks: tuple[ir.Task, ...
                        item.name.span)
 
 
-def resolve(modules: tuple[ast.Module, ...]) -> tuple[ir.Spec, tuple[Diagnostic, ...]]:
-    """The resolved spec and its warnings; raises GkError with every error found."""
+def resolve(modules: tuple[ast.Module, ...], constants: Sequence[tuple[str, float]] = ()
+            ) -> tuple[ir.Spec, tuple[Diagnostic, ...]]:
+    """The resolved spec and its warnings; raises GkError with every error found.
+
+    ``constants`` override `const` declarations by name (the CLI's --set).
+    """
     items = [item for m in modules for item in m.items]
     main = modules[-1]
-    scope = _Scope()
+    scope = _Scope(overrides=dict(constants))
     _declare(scope, items)
+    _check_overrides(scope, constants)
     groups = _groups(scope, items)
     gindex = _group_index(groups)
     events = tuple(_event(scope, e, gindex) for e in items if isinstance(e, ast.Event))
@@ -481,6 +489,19 @@ def resolve(modules: tuple[ast.Module, ...]) -> tuple[ir.Spec, tuple[Diagnostic,
     spec = ir.Spec(name or _stem(main.file), main.file, predicates, groups, events, actions,
                    tasks, root, root_span, terminals, checks, rewards)
     return spec, tuple(scope.warnings)
+
+
+def _check_overrides(scope: _Scope, constants: Sequence[tuple[str, float]]) -> None:
+    for name, value in constants:
+        decl = scope.decls.get(name)
+        if decl is None:
+            scope.err("GK101", f"--set {name}: the spec declares no constant '{name}'", None)
+        elif not isinstance(decl, ast.Const):
+            scope.err("GK103", f"--set {name}: '{name}' is a {scope.kind_of(name)}, not a "
+                      "constant", None)
+        elif not (math.isfinite(value) and value > 0):
+            scope.err("GK301", f"--set {name}: a rate or weight must be a positive number, "
+                      f"got {value:g}", None)
 
 
 def _root(scope: _Scope, main: ast.Module) -> tuple[str | None, Span | None]:

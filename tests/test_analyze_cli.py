@@ -87,3 +87,17 @@ def test_sweep_bad_input(args: list[str], code: str, words: str) -> None:
     assert result.returncode == 2
     assert f"error[{code}]" in result.stderr and words in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_set_overrides_a_constant_and_rejects_anything_else() -> None:
+    base = ["analyze", "specs/goalkeeper.gk", "--root", "BallInterception", "--format", "json",
+            "--measure", "P(ever BallInGoal)"]
+    default = json.loads(run_gkdsl(*base).stdout)["conditions"]["P(ever BallInGoal)"]
+    same = json.loads(run_gkdsl(*base, "--set", "save_on_line=0.6").stdout)
+    assert same["conditions"]["P(ever BallInGoal)"] == default  # the spec's own value
+    better = json.loads(run_gkdsl(*base, "--set", "save_on_line=3").stdout)
+    assert better["conditions"]["P(ever BallInGoal)"] < default  # more saves, fewer goals
+    for flag, code in (("nope=1", "GK101"), ("GKHasBall=2", "GK103"),
+                       ("save_on_line=0", "GK301"), ("save_on_line=x", "GK004")):
+        result = run_gkdsl(*base, "--set", flag)
+        assert result.returncode == 2 and f"error[{code}]" in result.stderr, flag
