@@ -27,6 +27,8 @@ def write_all(files: Mapping[Path, str | bytes]) -> None:
             data = text.encode("utf-8") if isinstance(text, str) else text
             with os.fdopen(fd, "wb") as fh:
                 fh.write(data)
+            # mkstemp makes 0600 files; outputs get the usual rights under the umask
+            os.chmod(tmp, 0o666 & ~_umask())
             staged.append((tmp, path))
         for tmp, path in staged:
             os.replace(tmp, path)
@@ -34,3 +36,9 @@ def write_all(files: Mapping[Path, str | bytes]) -> None:
     finally:
         for tmp, _ in staged:
             Path(tmp).unlink(missing_ok=True)
+
+
+def _umask() -> int:
+    current = os.umask(0)
+    os.umask(current)
+    return current

@@ -169,6 +169,9 @@ def _sweep(args: argparse.Namespace, sources: SourceCache) -> int:
                                      f"(options: {', '.join(options)})", name, "GK101"))
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
+    from gkdsl.simulation import within_horizon
+
+    horizon_measures = [within_horizon(m, args.horizon) for m in measures]
     rows = []
     for w in args.weights:
         weights = weights_at(options, swept, w, fixed)
@@ -179,7 +182,9 @@ def _sweep(args: argparse.Namespace, sources: SourceCache) -> int:
         model = ExactModel(point, args.max_states)
         exact = tuple(model.value(m).value for m in measures)
         simulated = _simulated(point, measures, args) if args.runs else ()
-        rows.append(SweepRow(w, tuple(weights.items()), exact, simulated))
+        within = tuple(model.value(h).value if h is not None else None
+                       for h in horizon_measures) if args.runs else ()
+        rows.append(SweepRow(w, tuple(weights.items()), exact, simulated, within))
     text = to_csv(args.choice, swept, [m.text for m in measures], rows)
     files: dict[Path, str | bytes] = {}
     if args.output is not None:

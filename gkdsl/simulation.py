@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 
 from gkdsl.measures import Measure, MeasureKind
 from gkdsl.net import Net
@@ -49,6 +50,16 @@ def estimate(net: Net, measures: Sequence[Measure], runs: int, seed: int,
         else:
             out.append(UNSUPPORTED)
     return out
+
+
+def within_horizon(m: Measure, horizon: float | None) -> Measure | None:
+    """The exact counterpart of what simulation estimates for ``m``, where they differ:
+    a run stops at the horizon, so P(ever C) is estimated as P(C within horizon)."""
+    if m.kind is not MeasureKind.EVER:
+        return None
+    span = DEFAULT_HORIZON if horizon is None else horizon
+    return replace(m, text=f"P({m.condition_text} within {span:g})", kind=MeasureKind.WITHIN,
+                   time=span)
 
 
 def _warmup(m: Measure, horizon: float) -> float:

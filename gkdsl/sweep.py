@@ -80,6 +80,9 @@ class SweepRow:
     weights: tuple[tuple[str, float], ...]
     exact: tuple[float, ...]
     simulated: tuple[tuple[float, float, float], ...]  # mean, low, high per measure
+    # The exact figure the simulation estimates, where it differs from ``exact``:
+    # P(C within horizon) for P(ever C), since a run stops at the horizon.
+    exact_simulated: tuple[float | None, ...] = ()
 
 
 def to_csv(choice: str, swept: str, measures: Sequence[str], rows: Sequence[SweepRow]) -> str:
@@ -87,9 +90,11 @@ def to_csv(choice: str, swept: str, measures: Sequence[str], rows: Sequence[Swee
     writer = csv.writer(out, lineterminator="\n")
     options = [o for o, _ in rows[0].weights] if rows else []
     header = [f"{choice}.{swept}", *(f"weight {o}" for o in options if o != swept)]
-    for m in measures:
+    for i, m in enumerate(measures):
         header.append(f"{m} exact")
         if rows and rows[0].simulated:
+            if rows[0].exact_simulated and rows[0].exact_simulated[i] is not None:
+                header.append(f"{m} exact within horizon")
             header += [f"{m} simulated", f"{m} low", f"{m} high"]
     writer.writerow(header)
     for row in rows:
@@ -97,6 +102,8 @@ def to_csv(choice: str, swept: str, measures: Sequence[str], rows: Sequence[Swee
         for i, value in enumerate(row.exact):
             line.append(repr(value))
             if row.simulated:
+                if row.exact_simulated and row.exact_simulated[i] is not None:
+                    line.append(repr(row.exact_simulated[i]))
                 line += [repr(x) for x in row.simulated[i]]
         writer.writerow(line)
     return out.getvalue()

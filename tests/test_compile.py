@@ -210,3 +210,15 @@ def test_python_dash_m_and_console_script_agree(tmp_path: Path) -> None:
     result = run_gkdsl("compile", "specs/goalkeeper.gk", "-o", tmp_path, "--format", "dot")
     assert result.returncode == 0
     assert result.stdout.strip() == str(tmp_path / "goalkeeper.dot")
+
+
+def test_outputs_get_the_usual_file_mode(tmp_path: Path) -> None:
+    """Written through a temporary file, but not left 0600 as mkstemp makes it."""
+    import os
+
+    umask = os.umask(0)
+    os.umask(umask)
+    result = run_gkdsl("compile", "specs/goalkeeper.gk", "-o", tmp_path, "--format", "pnml")
+    assert result.returncode == 0
+    mode = (tmp_path / "goalkeeper.pnml").stat().st_mode & 0o777
+    assert mode == 0o666 & ~umask
