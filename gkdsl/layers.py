@@ -111,7 +111,8 @@ def _can_fire(b: NetBuilder, takes: list[str]) -> bool:
         positive = label.replace("predicate.NOT_", "predicate.", 1)
         if label.startswith("predicate.NOT_") and positive in needed:
             return False
-    return all(len(members & needed) <= 1 for members in b.exclusive_labels)
+    groups = [b.group_of_label[label] for label in needed if label in b.group_of_label]
+    return len(groups) == len(set(groups))  # at most one needed member per group
 
 
 def _arcs_for(b: NetBuilder, condition: ir.Condition, variant: _Variant,
@@ -373,9 +374,9 @@ def _builder(spec: ir.Spec, layer_name: str, layer: Layer) -> NetBuilder:
     """
     initial = {predicate_label(p.name, pos): int(p.initial == pos)
                for p in spec.predicates for pos in (True, False)}
-    groups = tuple(frozenset(predicate_label(m, True) for m in g.members) for g in spec.groups)
+    groups = {predicate_label(m, True): g.name for g in spec.groups for m in g.members}
     return NetBuilder(f"{spec.name}.{layer_name}", layer, initial_marking=initial,
-                      exclusive_labels=groups)
+                      group_of_label=groups)
 
 
 def _actions_of(spec: ir.Spec, root: str) -> list[str]:

@@ -38,8 +38,9 @@ class NetBuilder:
     transitions: dict[str, Transition] = field(default_factory=dict)  # by label
     arcs: dict[tuple[str, str], Arc] = field(default_factory=dict)
     initial_marking: dict[str, int] = field(default_factory=dict)  # by label
-    # The positive places of each exclusive group, by label: at most one is marked.
-    exclusive_labels: tuple[frozenset[str], ...] = ()
+    # Positive place label of each exclusive-group member -> its group: at most one
+    # member of a group is marked.
+    group_of_label: dict[str, str] = field(default_factory=dict)
     _ids: set[str] = field(default_factory=set)
     label_of: dict[str, str] = field(default_factory=dict)  # place id -> label
 

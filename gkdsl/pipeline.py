@@ -7,7 +7,9 @@ result (the IR, the layer nets, the merged net) can be inspected by tests.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import gc
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -79,9 +81,24 @@ def run(path: str | Path, root: str | None = None, passes: tuple[Pass, ...] = CO
         constants: Sequence[tuple[str, float]] = ()) -> Unit:
     unit = Unit(Path(path), root, sources if sources is not None else SourceCache(),
                 constants=tuple(constants))
-    for step in passes:
-        unit = step(unit)
+    with _no_cyclic_gc():
+        for step in passes:
+            unit = step(unit)
     return unit
+
+
+@contextmanager
+def _no_cyclic_gc() -> Iterator[None]:
+    """The passes build many small objects and free them by reference counting;
+    the cyclic collector's full sweeps over the growing heap would make a large
+    spec's compile time grow faster than its size (measured: 10,000 actions)."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def compile_spec(path: str | Path, root: str | None = None,
