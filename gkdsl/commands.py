@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from gkdsl.diagnostics import Diagnostic, GkError, SourceCache
-from gkdsl.graph import Condition, NetProperty, PlaceTest, PropertyKind, Semantics
+from gkdsl.graph import Condition, NetProperty, PropertyKind, Semantics
 from gkdsl.net import Net
 from gkdsl.source import Span
 
@@ -87,13 +87,7 @@ def add_set_flag(parser: argparse.ArgumentParser) -> None:
 
 
 def _cli_error(message: str, culprit: str | None = None, code: str = "GK004") -> Diagnostic:
-    argv = _argv()
-    line = " ".join(["gkdsl", *argv])
-    span = None
-    if culprit and culprit in line:
-        col = line.rfind(culprit) + 1
-        span = Span(COMMAND_LINE, 1, col, 1, col + len(culprit))
-    return Diagnostic(code, message, span)
+    return Diagnostic(code, message, argv_span(culprit) if culprit else None)
 
 
 def _argv() -> list[str]:
@@ -102,20 +96,10 @@ def _argv() -> list[str]:
 
 
 def _flag_condition(net: Net, text: str) -> Condition:
-    """'X, not Y' over predicate names, place ids or place labels."""
-    tests = []
-    for part in (p.strip() for p in text.split(",")):
-        positive = not part.startswith("not ")
-        name = part.removeprefix("not ").strip()
-        if not name:
-            raise GkError(_cli_error(f"empty literal in condition '{text}'", text))
-        place = (net.place_by_label(f"predicate.{name}") or net.place_by_label(name)
-                 or (net.place(name) if name in net.place_index else None))
-        if place is None:
-            raise GkError(_cli_error(f"no predicate or place named '{name}' in the net",
-                                     name, "GK101"))
-        tests.append(PlaceTest(place.id, positive))
-    return tuple(tests)
+    """'X, not Y' from a flag, over predicate names, place ids or place labels."""
+    from gkdsl.measures import condition_of
+
+    return condition_of(net, text, argv_span(text))
 
 
 def _flag_properties(args: argparse.Namespace, net: Net) -> tuple[NetProperty, ...]:
@@ -308,7 +292,7 @@ def _with_rewards(unit: object, texts: list[str]) -> object:
     known = {p.name for p in unit.spec.predicates}
     rewards = []
     for text in texts:
-        span = _argv_span_of(text)
+        span = argv_span(text)
         value_text, sep, cond_text = text.partition(" when ")
         try:
             value = float(value_text)
@@ -329,10 +313,11 @@ def _with_rewards(unit: object, texts: list[str]) -> object:
     return replace(unit, spec=replace(unit.spec, rewards=tuple(rewards)))
 
 
-def _argv_span_of(text: str) -> Span | None:
+def argv_span(text: str) -> Span | None:
+    """Where ``text`` stands on the command line (its last occurrence), for carets."""
     line = " ".join(["gkdsl", *_argv()])
     col = line.rfind(text) + 1
-    return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if col > 0 else None
+    return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if text and col > 0 else None
 
 
 def _add_learn(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]

@@ -7,6 +7,7 @@ the net's nodes can say where they came from.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -132,6 +133,20 @@ class Loop:
 
 
 Step = RunAction | RunTask | Choice | Branch | Loop
+
+
+def walk(steps: Iterable[Step]) -> Iterator[Step]:
+    """Every step, nested ones included, in the order written (depth first)."""
+    for step in steps:
+        yield step
+        if isinstance(step, Choice):
+            for opt in step.options:
+                yield from walk(opt.body)
+        elif isinstance(step, Branch):
+            for arm in step.arms:
+                yield from walk(arm.body)
+        elif isinstance(step, Loop):
+            yield from walk(step.body)
 
 
 @dataclass(frozen=True, slots=True)

@@ -385,7 +385,7 @@ def _actions_of(spec: ir.Spec, root: str) -> list[str]:
 
     def visit(task: str) -> None:
         body = spec.task(task).body
-        for step in _walk(body):
+        for step in ir.walk(body):
             if isinstance(step, ir.RunAction):
                 seen.setdefault(step.action, None)
             elif isinstance(step, ir.RunTask):
@@ -393,19 +393,6 @@ def _actions_of(spec: ir.Spec, root: str) -> list[str]:
 
     visit(root)
     return list(seen)
-
-
-def _walk(steps: tuple[ir.Step, ...]) -> Iterable[ir.Step]:
-    for step in steps:
-        yield step
-        if isinstance(step, ir.Choice):
-            for opt in step.options:
-                yield from _walk(opt.body)
-        elif isinstance(step, ir.Branch):
-            for arm in step.arms:
-                yield from _walk(arm.body)
-        elif isinstance(step, ir.Loop):
-            yield from _walk(step.body)
 
 
 def build_layers(spec: ir.Spec, root: str | None = None) -> Layers:

@@ -1034,31 +1034,18 @@ def reweighted(net: Net, weights: Mapping[str, Mapping[str, float]]) -> Net:
 # -- the spec side -----------------------------------------------------------------
 
 
-def _steps(steps: Sequence[ir.Step]) -> Iterator[ir.Step]:
-    for step in steps:
-        yield step
-        if isinstance(step, ir.Choice):
-            for opt in step.options:
-                yield from _steps(opt.body)
-        elif isinstance(step, ir.Branch):
-            for arm in step.arms:
-                yield from _steps(arm.body)
-        elif isinstance(step, ir.Loop):
-            yield from _steps(step.body)
-
-
 def spec_choices(spec: ir.Spec) -> list[ir.Choice]:
     """Every choose block of the spec, in declaration order."""
-    return [s for task in spec.tasks for s in _steps(task.body) if isinstance(s, ir.Choice)]
+    return [s for task in spec.tasks for s in ir.walk(task.body) if isinstance(s, ir.Choice)]
 
 
 def default_root(spec: ir.Spec) -> str:
     """The innermost task whose net contains every choice point of the spec (the one
     no other such task is a sub-task of; declaration order breaks ties): for
     specs/goalkeeper.gk, BallInterception. The spec's root if it declares no choice."""
-    calls = {t.name: {s.task for s in _steps(t.body) if isinstance(s, ir.RunTask)}
+    calls = {t.name: {s.task for s in ir.walk(t.body) if isinstance(s, ir.RunTask)}
              for t in spec.tasks}
-    own = {t.name: {s.name for s in _steps(t.body) if isinstance(s, ir.Choice)}
+    own = {t.name: {s.name for s in ir.walk(t.body) if isinstance(s, ir.Choice)}
            for t in spec.tasks}
     below: dict[str, set[str]] = {}
 

@@ -57,15 +57,31 @@ _FORMS = [
 
 
 def condition_of(net: Net, text: str, span: Span | None = None) -> Condition:
-    """'X, not Y' over predicate names, place ids or place labels."""
+    """'X, not Y' over predicate names, place ids or place labels.
+
+    ``span`` is where ``text`` stands (on the command line); an unknown name is
+    reported with carets under that name alone.
+    """
     tests = []
-    for part in (p.strip() for p in text.split(",")):
+    offset = 0
+    for raw in text.split(","):
+        part = raw.strip()
         positive = not part.startswith("not ")
         name = part.removeprefix("not ").strip()
         if not name:
             raise error("GK006", f"empty literal in condition '{text}'", span)
-        tests.append(PlaceTest(_place(net, name, span), positive))
+        at = text.find(name, offset)
+        tests.append(PlaceTest(_place(net, name, _sub_span(span, at, len(name))), positive))
+        offset += len(raw) + 1
     return tuple(tests)
+
+
+def _sub_span(span: Span | None, offset: int, width: int) -> Span | None:
+    """The part of a one-line span that starts ``offset`` characters into it."""
+    if span is None or offset < 0 or span.line != span.end_line:
+        return span
+    column = span.column + offset
+    return Span(span.file, span.line, column, span.line, column + width)
 
 
 def _place(net: Net, name: str, span: Span | None) -> str:

@@ -8,16 +8,9 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from gkdsl.commands import COMMAND_LINE, EXIT_OK, _argv, _positive_int, add_set_flag, load_net
+from gkdsl.commands import EXIT_OK, _positive_int, add_set_flag, argv_span, load_net
 from gkdsl.diagnostics import SourceCache
 from gkdsl.net import Net
-from gkdsl.source import Span
-
-
-def _argv_span(text: str) -> Span | None:
-    line = " ".join(["gkdsl", *_argv()])
-    col = line.rfind(text) + 1
-    return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if col > 0 else None
 
 
 def default_measures(unit: object, net: Net) -> list[str]:
@@ -38,7 +31,7 @@ def _analyze(args: argparse.Namespace, sources: SourceCache) -> int:
 
     net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
     texts = args.measure or default_measures(unit, net)
-    measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
+    measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     report = analysis.analyze(net, str(args.target), measures, args.time or (),
                               args.max_states)
     if args.format == "json":
@@ -88,7 +81,7 @@ def _simulate(args: argparse.Namespace, sources: SourceCache) -> int:
 
     net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
     texts = args.measure or default_measures(unit, net)[::2]
-    measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
+    measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     horizon = args.horizon or DEFAULT_HORIZON
     estimates = estimate(net, measures, args.runs, args.seed, horizon)
     whole = simulate(net, args.runs, horizon, args.seed, warmup=horizon / 2)
@@ -168,7 +161,7 @@ def _sweep(args: argparse.Namespace, sources: SourceCache) -> int:
             raise GkError(_cli_error(f"choice point {args.choice} has no option '{name}' "
                                      f"(options: {', '.join(options)})", name, "GK101"))
     texts = args.measure or default_measures(unit, net)[::2]
-    measures = [parse_measure(net, text, _argv_span(text)) for text in texts]
+    measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     from gkdsl.simulation import within_horizon
 
     horizon_measures = [within_horizon(m, args.horizon) for m in measures]

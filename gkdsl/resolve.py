@@ -352,31 +352,11 @@ def _overlapping_guards(scope: _Scope, arms: tuple[ir.Arm, ...],
 
 
 def _called_tasks(steps: Iterable[ir.Step]) -> Iterator[ir.RunTask]:
-    for step in steps:
-        if isinstance(step, ir.RunTask):
-            yield step
-        elif isinstance(step, ir.Choice):
-            for opt in step.options:
-                yield from _called_tasks(opt.body)
-        elif isinstance(step, ir.Branch):
-            for arm in step.arms:
-                yield from _called_tasks(arm.body)
-        elif isinstance(step, ir.Loop):
-            yield from _called_tasks(step.body)
+    return (s for s in ir.walk(steps) if isinstance(s, ir.RunTask))
 
 
 def called_actions(steps: Iterable[ir.Step]) -> Iterator[ir.RunAction]:
-    for step in steps:
-        if isinstance(step, ir.RunAction):
-            yield step
-        elif isinstance(step, ir.Choice):
-            for opt in step.options:
-                yield from called_actions(opt.body)
-        elif isinstance(step, ir.Branch):
-            for arm in step.arms:
-                yield from called_actions(arm.body)
-        elif isinstance(step, ir.Loop):
-            yield from called_actions(step.body)
+    return (s for s in ir.walk(steps) if isinstance(s, ir.RunAction))
 
 
 def _recursion(scope: _Scope, tasks: tuple[ir.Task, ...]) -> None:
