@@ -8,6 +8,7 @@ with a caret under the offending argument.
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 from collections.abc import Callable, Sequence
@@ -20,7 +21,7 @@ from gkdsl.diagnostics import CODES, Diagnostic, GkError, SourceCache, render
 from gkdsl.emit import Format
 from gkdsl.source import Span
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 70
 COMMAND_LINE = "<command line>"
 
 
@@ -197,6 +198,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return EXIT_OK
+    except RecursionError:
+        diagnostics.emit([Diagnostic("GK007", "the spec nests sub-tasks too deeply to expand "
+                                     "(a chain of calls hundreds deep); flatten it")], sources)
+        return EXIT_BAD_INPUT
+    except MemoryError:
+        print("gkdsl: error: out of memory; for check and analyze, lower --max-states",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except Exception as exc:  # a bug in gkdsl: say so plainly, no traceback unless asked
+        if os.environ.get("GKDSL_DEBUG"):
+            raise
+        print(f"gkdsl: internal error: {type(exc).__name__}: {exc}\n"
+              "  this is a bug in gkdsl, not in your input; rerun with GKDSL_DEBUG=1 for "
+              "the traceback and report it", file=sys.stderr)
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":

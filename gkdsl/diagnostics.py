@@ -57,6 +57,9 @@ CODES: dict[str, Code] = {c.code: c for c in (
        "A --measure is not one of: P(ever C), P(C), P(C at T), P(C within T), time(ever C), "
        "E(place), X(transition), where C is a condition such as `BallInGoal, not GKHasBall` "
        "and T a time. Names are predicates, place ids or labels, transition ids or labels."),
+    _e("GK007", "nested too deeply",
+       "Sub-tasks call each other in a chain hundreds deep, deeper than the compiler "
+       "expands. Flatten the chain: a task may run several sub-tasks in sequence."),
     _e("GK005", "unknown diagnostic code",
        "`gkdsl explain` was given a code that is not in the table. `gkdsl explain` without "
        "a code lists them all."),

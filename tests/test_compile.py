@@ -222,3 +222,14 @@ def test_outputs_get_the_usual_file_mode(tmp_path: Path) -> None:
     assert result.returncode == 0
     mode = (tmp_path / "goalkeeper.pnml").stat().st_mode & 0o777
     assert mode == 0o666 & ~umask
+
+
+def test_a_very_deep_task_chain_is_a_diagnostic(tmp_path: Path) -> None:
+    lines = ["predicate A", "action Go { effects A rate 1 }"]
+    lines += [f"task T{i} {{ do T{i + 1} }}" for i in range(400)]
+    lines += ["task T400 { do Go }", "root T0"]
+    (tmp_path / "deep.gk").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    result = run_gkdsl("compile", "deep.gk", "-o", "out", cwd=tmp_path)
+    assert result.returncode == 2
+    assert "error[GK007]" in result.stderr and "Traceback" not in result.stderr
+    assert not (tmp_path / "out").exists()
