@@ -226,15 +226,24 @@ def _branching(graph: ReachabilityGraph, keep: np.ndarray) -> np.ndarray:
 
 def _rates(graph: ReachabilityGraph, imm: np.ndarray) -> np.ndarray:
     """Rate of each exponential edge, times the enabling degree under infinite server."""
+    return np.where(imm, 0.0, edge_values(graph))
+
+
+def edge_values(graph: ReachabilityGraph) -> np.ndarray:
+    """(edges,) the weight of each immediate edge, the rate of each exponential one
+    (times its enabling degree under infinite server). GK301 for a rate or weight
+    that is not a positive number, as a net read from PNML may have."""
+    _check_rates(graph)
     net = graph.net
     base = np.array([t.rate for t in net.transitions], dtype=float)
-    rate = base[graph.transition] if graph.edges else np.zeros(0)
+    value = base[graph.transition] if graph.edges else np.zeros(0)
     for i, t in enumerate(net.transitions):
         if t.immediate or t.server is not Server.INFINITE:
             continue
         mask = graph.transition == i
-        rate[mask] *= _enabling_degree(net, i, graph.markings[graph.src[mask]])
-    return np.where(imm, 0.0, rate)
+        if mask.any():
+            value[mask] *= _enabling_degree(net, i, graph.markings[graph.src[mask]])
+    return value
 
 
 def _enabling_degree(net: Net, t: int, markings: np.ndarray) -> np.ndarray:

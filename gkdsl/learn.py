@@ -98,10 +98,10 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
-from gkdsl import ast, ir
+from gkdsl import ast, ctmc, ir
 from gkdsl.diagnostics import error
 from gkdsl.graph import Condition, PlaceTest, ReachabilityGraph, Semantics
-from gkdsl.net import Net, Server
+from gkdsl.net import Net
 from gkdsl.netbuild import predicate_label
 from gkdsl.source import Span
 from gkdsl.statespace import build_graph
@@ -236,39 +236,6 @@ class _Walk:
     decision: np.ndarray  # (n,) decision index of a marking, -1 if none
 
 
-def _edge_values(graph: ReachabilityGraph) -> np.ndarray:
-    """Weight of each immediate edge, rate (times the enabling degree under infinite
-    server) of each exponential one."""
-    net = graph.net
-    for i in np.unique(graph.transition).tolist():
-        t = net.transitions[i]
-        if not (math.isfinite(t.rate) and t.rate > 0):
-            what = "weight" if t.immediate else "rate"
-            span = t.origin.span if t.origin is not None else None
-            raise error("GK301", f"transition {t.label!r} has {what} {t.rate!r}", span)
-    base = np.array([t.rate for t in net.transitions], dtype=float)
-    value = base[graph.transition] if graph.edges else np.zeros(0)
-    for i, t in enumerate(net.transitions):
-        if t.immediate or t.server is not Server.INFINITE:
-            continue
-        mask = graph.transition == i
-        if not mask.any():
-            continue
-        inputs = np.flatnonzero(net.pre[i])
-        if inputs.size:
-            tokens = graph.markings[graph.src[mask]][:, inputs].astype(np.int64)
-            value[mask] *= np.min(tokens // net.pre[i, inputs], axis=1)
-    return value
-
-
-def _holds(graph: ReachabilityGraph, condition: Condition) -> np.ndarray:
-    mask = np.ones(graph.states, dtype=bool)
-    for test in condition:
-        marked = graph.markings[:, graph.net.place_index[test.place]] > 0
-        mask &= marked if test.positive else ~marked
-    return mask
-
-
 def _reaching(n: int, src: np.ndarray, dst: np.ndarray, targets: np.ndarray) -> np.ndarray:
     """States with a path (along the given edges) into the boolean mask ``targets``."""
     roots = np.flatnonzero(targets)
@@ -300,17 +267,17 @@ def decision_mdp(
     """
     graph = build_graph(net, Semantics.GSPN, max_states)
     n = graph.states
-    value = _edge_values(graph)
+    value = ctmc.edge_values(graph)
     keep = graph.src != graph.dst  # a firing that changes nothing changes no epoch
     src, dst, fired, value = graph.src[keep], graph.dst[keep], graph.transition[keep], value[keep]
     order = np.argsort(src, kind="stable")
     src, dst, fired, value = src[order], dst[order], fired[order], value[order]
     ptr = np.searchsorted(src, np.arange(n + 1))
 
-    goal_mask = _holds(graph, goal)
+    goal_mask = ctmc.holds(graph, goal)
     terminal = goal_mask.copy()
     for t in terminals:
-        terminal |= _holds(graph, t)
+        terminal |= ctmc.holds(graph, t)
 
     # -- which markings are decisions ------------------------------------------------
     cp_index = {cp.name: i for i, cp in enumerate(choice_points)}
@@ -360,7 +327,7 @@ def decision_mdp(
     prob = value / total[src]
     impulse = np.zeros(src.size)
     for amount, condition, _ in rewards:
-        held = _holds(graph, condition)
+        held = ctmc.holds(graph, condition)
         impulse += amount * (held[dst] & ~held[src])
 
     inner_at = np.full(n, -1, dtype=np.int64)
