@@ -1138,7 +1138,6 @@ def _p_goal_ctmc(mdp: DecisionMDP, net: Net, goal: Condition) -> float:
     """P(goal before any other end) by gkdsl.ctmc: the graph of ``net`` (the same
     markings and edges as the MDP's, maybe other weights) with every terminal and
     never-ending marking made dead (as the MDP ends episodes there), then ``reach``."""
-    from gkdsl import ctmc
 
     graph = mdp.graph if net is mdp.net else replace(mdp.graph, net=net)
     cut = ~mdp.ending[graph.src]

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from util import make_net
 
 from gkdsl.invariants import (
     Semiflows,
@@ -25,20 +26,6 @@ from gkdsl.pnml_read import read_pnml
 MCC = Path(__file__).parent / "data" / "mcc"
 if not (MCC / "expected.csv").exists():
     MCC = Path("/work/shared/reference/mcc")
-
-
-def make_net(places: dict[str, int], transitions: dict[str, tuple[str, str]]) -> Net:
-    """Transitions as 'inputs -> outputs'; a place written twice has weight 2."""
-    arcs: list[Arc] = []
-    for t, (inputs, outputs) in transitions.items():
-        arcs += [Arc(p, t) for p in inputs.split()]
-        arcs += [Arc(t, p) for p in outputs.split()]
-    return Net(
-        "test",
-        tuple(Place(p, p, m) for p, m in places.items()),
-        tuple(Transition(t, t, Kind.EXPONENTIAL, 1.0) for t in transitions),
-        tuple(arcs),
-    )
 
 
 def supports(result: Semiflows) -> set[tuple[str, ...]]:

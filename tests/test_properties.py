@@ -7,10 +7,11 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
+from util import make_net
 
 from gkdsl.diagnostics import GkError
 from gkdsl.graph import NetProperty, PlaceTest, PropertyKind, ReachabilityGraph, Semantics
-from gkdsl.net import Arc, Kind, Net, Place, Transition
+from gkdsl.net import Net
 from gkdsl.properties import (
     bounds,
     check,
@@ -22,20 +23,6 @@ from gkdsl.properties import (
     stable_places,
     summary,
 )
-
-
-def make_net(places: dict[str, int], transitions: dict[str, tuple[str, str]]) -> Net:
-    """Transitions as 'inputs -> outputs', each a space-separated list of places."""
-    arcs: list[Arc] = []
-    for t, (inputs, outputs) in transitions.items():
-        arcs += [Arc(p, t) for p in inputs.split()]
-        arcs += [Arc(t, p) for p in outputs.split()]
-    return Net(
-        "test",
-        tuple(Place(p, p, m) for p, m in places.items()),
-        tuple(Transition(t, t, Kind.EXPONENTIAL, 1.0) for t in transitions),
-        tuple(arcs),
-    )
 
 
 def explore(net: Net) -> ReachabilityGraph:
