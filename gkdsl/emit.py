@@ -8,12 +8,12 @@ byte-identical run to run and machine to machine.
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
 from enum import StrEnum
 from functools import cache
 from xml.sax.saxutils import escape, quoteattr
 
 from jinja2 import Environment, PackageLoader, StrictUndefined
+from markupsafe import Markup
 
 from gkdsl.net import Layer, Net, Origin, Place, Server, Transition
 from gkdsl.netbuild import safe_id
@@ -65,15 +65,12 @@ def _env() -> Environment:
     return env
 
 
+@cache
 def _xml_env() -> Environment:
+    """The XML templates escape every value; origins are already markup."""
     env = _env().overlay(autoescape=True)
-    env.filters["origin"] = lambda o: _markup(_origin(o))
+    env.filters["origin"] = lambda o: Markup(_origin(o))
     return env
-
-
-def _markup(text: str) -> object:
-    from markupsafe import Markup
-    return Markup(text)
 
 
 def _clusters(net: Net) -> list[tuple[str, list, list]]:  # type: ignore[type-arg]
@@ -94,8 +91,3 @@ def render(net: Net, fmt: Format) -> str:
         return _env().get_template("net.dot.j2").render(net=net, clusters=_clusters(net))
     name = "pipe.xml.j2" if fmt is Format.PIPE else "pnml.xml.j2"
     return _xml_env().get_template(name).render(net=net)
-
-
-RENDERERS: dict[Format, Callable[[Net], str]] = {
-    f: (lambda net, f=f: render(net, f)) for f in Format  # type: ignore[misc]
-}
