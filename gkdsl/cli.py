@@ -31,7 +31,9 @@ class _Parser(argparse.ArgumentParser):
     argv: list[str] = []
 
     def error(self, message: str) -> NoReturn:
-        raise GkError(_flag_diagnostic(message, self.argv))
+        d = _flag_diagnostic(message, self.argv)
+        help_hint = f"`{self.prog} --help` lists what it takes"
+        raise GkError(replace(d, notes=(*d.notes, help_hint)))
 
 
 def _flag_diagnostic(message: str, argv: Sequence[str], culprit: str | None = None,
@@ -89,6 +91,19 @@ def _on_command_line(d: Diagnostic, args: argparse.Namespace) -> Diagnostic:
         return d
     column = len("gkdsl ") + sum(len(a) + 1 for a in argv[:index]) + 1
     return replace(d, span=Span(COMMAND_LINE, 1, column, 1, column + len(argv[index])))
+
+
+# Codes whose unplaced diagnostics are about something named on the command line
+# (a file, --root, --set): a caret under that argument is the best place to show.
+# (GK105, a spec without a root, is about what the file lacks: no caret.)
+_ABOUT_ARGUMENTS = {"GK001", "GK101", "GK103", "GK104", "GK301"}
+
+
+def _placed(d: Diagnostic, argv: Sequence[str]) -> Diagnostic:
+    if d.span is not None or d.code not in _ABOUT_ARGUMENTS:
+        return d
+    span = _argument_span(d.message, argv)
+    return d if span is None else replace(d, span=span)
 
 
 def _formats(text: str) -> tuple[Format, ...]:
@@ -191,7 +206,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             handler = commands.HANDLERS[args.command]
         return handler(args, sources)
     except GkError as exc:
-        diagnostics.emit(exc.diagnostics, sources)
+        diagnostics.emit([_placed(d, args_list) for d in exc.diagnostics], sources)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("gkdsl: interrupted", file=sys.stderr)

@@ -144,3 +144,18 @@ def test_the_pipe_file_checks_like_the_spec(tmp_path: Path) -> None:
     a, b = json.loads(from_pipe.stdout), json.loads(from_spec.stdout)
     for key in ("states", "edges", "tangible", "vanishing", "dead_transitions", "live"):
         assert a[key] == b[key], key
+
+
+def test_a_missing_target_is_pointed_at_on_the_command_line() -> None:
+    result = run_gkdsl("check", "nothere.pnml")
+    assert result.returncode == 2
+    lines = result.stderr.splitlines()
+    assert lines[0].startswith("<command line>:1:13: error[GK001]: cannot read 'nothere.pnml'")
+    assert lines[1].endswith("gkdsl check nothere.pnml")
+    assert lines[2].strip() == "^" * len("nothere.pnml")
+
+
+def test_no_command_says_where_help_is() -> None:
+    result = run_gkdsl()
+    assert result.returncode == 2
+    assert "error[GK004]" in result.stderr and "`gkdsl --help`" in result.stderr
