@@ -48,11 +48,11 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
              werror: bool = False, constants: Sequence[tuple[str, float]] = ()
              ) -> tuple[Net, object]:
     """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
-    from gkdsl.pipeline import compile_spec
+    from gkdsl.pipeline import ANALYSE, compile_spec
     from gkdsl.pnml_read import read_pnml
 
     if target.suffix == ".gk":
-        unit = compile_spec(target, root, sources, constants)
+        unit = compile_spec(target, root, sources, constants, ANALYSE)
         for w in unit.warnings:
             from gkdsl.diagnostics import render
             print(render(w, sources), file=sys.stderr)

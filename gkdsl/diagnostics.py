@@ -161,6 +161,9 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _w("GK903", "effect already holds",
        "An effect sets a literal that its own condition already requires, so that effect "
        "transition can never fire."),
+    _w("GK905", "spec root replaced",
+       "The spec's `root` names no task, but --root chose another one, so the build goes "
+       "on. Fix or remove the spec's `root` line."),
     _w("GK904", "overlapping branch guards",
        "Two arms of a branch can be enabled at once; the choice between them is then made by "
        "equal weights. Make the guards exclusive, or use a choice point to say so."),

@@ -47,7 +47,7 @@ def parse_pass(u: Unit) -> Unit:
 
 
 def resolve_pass(u: Unit) -> Unit:
-    spec, warnings = resolve(u.modules, u.constants)
+    spec, warnings = resolve(u.modules, u.constants, root_given=u.root is not None)
     return replace(u, spec=spec, warnings=warnings)
 
 
@@ -74,6 +74,8 @@ def _net_name(spec: ir.Spec, root: str) -> str:
 Pass = Callable[[Unit], Unit]
 
 COMPILE: tuple[Pass, ...] = (parse_pass, resolve_pass, layers_pass, merge_pass, layout_pass)
+# The analysers need the full net but not its drawing: no layout.
+ANALYSE: tuple[Pass, ...] = COMPILE[:-1]
 
 
 def run(path: str | Path, root: str | None = None, passes: tuple[Pass, ...] = COMPILE,
@@ -103,6 +105,7 @@ def _no_cyclic_gc() -> Iterator[None]:
 
 def compile_spec(path: str | Path, root: str | None = None,
                  sources: SourceCache | None = None,
-                 constants: Sequence[tuple[str, float]] = ()) -> Unit:
+                 constants: Sequence[tuple[str, float]] = (),
+                 passes: tuple[Pass, ...] = COMPILE) -> Unit:
     """Parse, resolve, build layers, merge and lay out; raises GkError."""
-    return run(path, root, COMPILE, sources, constants)
+    return run(path, root, passes, sources, constants)

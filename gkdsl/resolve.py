@@ -429,11 +429,12 @@ def _warn_unused(scope: _Scope, items: list[ast.Item], tasks: tuple[ir.Task, ...
                        item.name.span)
 
 
-def resolve(modules: tuple[ast.Module, ...], constants: Sequence[tuple[str, float]] = ()
-            ) -> tuple[ir.Spec, tuple[Diagnostic, ...]]:
+def resolve(modules: tuple[ast.Module, ...], constants: Sequence[tuple[str, float]] = (),
+            root_given: bool = False) -> tuple[ir.Spec, tuple[Diagnostic, ...]]:
     """The resolved spec and its warnings; raises GkError with every error found.
 
-    ``constants`` override `const` declarations by name (the CLI's --set).
+    ``constants`` override `const` declarations by name (the CLI's --set);
+    with ``root_given`` (--root), the spec's own `root` is not required to exist.
     """
     items = [item for m in modules for item in m.items]
     main = modules[-1]
@@ -455,7 +456,7 @@ def resolve(modules: tuple[ast.Module, ...], constants: Sequence[tuple[str, floa
         ir.Predicate(i.name.text, values[i.name.text], i.name.span)
         for i in items if isinstance(i, ast.PredicateDecl)
     )
-    root, root_span = _root(scope, main)
+    root, root_span = _root(scope, main, root_given)
     terminals = tuple(_condition(scope, t.condition, gindex, "terminal condition")
                       for t in items if isinstance(t, ast.Terminal))
     rewards = tuple(ir.Reward(_reward_value(scope, r.value),
@@ -484,7 +485,8 @@ def _check_overrides(scope: _Scope, constants: Sequence[tuple[str, float]]) -> N
                       f"got {value:g}", None)
 
 
-def _root(scope: _Scope, main: ast.Module) -> tuple[str | None, Span | None]:
+def _root(scope: _Scope, main: ast.Module, root_given: bool
+          ) -> tuple[str | None, Span | None]:
     roots = [i for i in main.items if isinstance(i, ast.Root)]
     for extra in roots[1:]:
         scope.err("GK102", "the root task is declared twice", extra.name.span)
@@ -492,6 +494,10 @@ def _root(scope: _Scope, main: ast.Module) -> tuple[str | None, Span | None]:
         return None, None
     name = roots[0].name
     if scope.kind_of(name.text) != "task":
+        if root_given:  # --root replaces it: a warning, so the user still hears of it
+            scope.warn("GK905", f"root '{name.text}' is not a declared task (--root "
+                       "replaces it)", name.span)
+            return None, name.span
         scope.err("GK104", f"root '{name.text}' is not a declared task", name.span)
     return name.text, name.span
 

@@ -233,3 +233,14 @@ def test_a_very_deep_task_chain_is_a_diagnostic(tmp_path: Path) -> None:
     assert result.returncode == 2
     assert "error[GK007]" in result.stderr and "Traceback" not in result.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_root_flag_replaces_a_bad_spec_root(tmp_path: Path) -> None:
+    (tmp_path / "r.gk").write_text("predicate A\naction Go { effects A rate 1 }\n"
+                                   "task T { do Go }\nroot Nope\n", encoding="utf-8")
+    plain = run_gkdsl("compile", "r.gk", "-o", "out", cwd=tmp_path)
+    assert plain.returncode == 2 and "r.gk:4:6: error[GK104]" in plain.stderr
+    given = run_gkdsl("compile", "r.gk", "--root", "T", "-o", "out", cwd=tmp_path)
+    assert given.returncode == 0, given.stderr
+    assert "r.gk:4:6: warning[GK905]: root 'Nope' is not a declared task" in given.stderr
+    assert (tmp_path / "out" / "r.T.pnml").exists()

@@ -59,6 +59,8 @@ NO_CASE_FILE = {
     "GK505": "unbounded net: found by the state-space analysis (tests/test_check_cli.py)",
     "GK007": "nesting too deep for the expansion: a 400-task chain, generated in "
              "tests/test_compile.py::test_a_very_deep_task_chain_is_a_diagnostic",
+    "GK905": "a bad spec root replaced by --root: needs the flag, so it is tested in "
+             "tests/test_compile.py::test_root_flag_replaces_a_bad_spec_root",
     "GK006": "bad --measure: an argument of `gkdsl analyze`, not a compile diagnostic",
     "GK701": "`gkdsl learn`: no choice point in the task to learn",
     "GK702": "`gkdsl learn`: no reward declared",
