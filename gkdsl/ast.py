@@ -32,6 +32,7 @@ class Literal:
 
 
 Condition = tuple[Literal, ...]
+Until = tuple[Condition, ...]  # a disjunction of conjunctions: `until A, B or C`
 
 
 @dataclass(frozen=True, slots=True)
@@ -89,7 +90,7 @@ class Action:
 @dataclass(frozen=True, slots=True)
 class Do:
     target: Name
-    until: Condition | None
+    until: Until | None
     span: Span
 
 
@@ -124,7 +125,7 @@ class Branch:
 @dataclass(frozen=True, slots=True)
 class Repeat:
     body: tuple[Step, ...]
-    until: Condition | None
+    until: Until | None
     span: Span
 
 

@@ -7,6 +7,7 @@ the net's nodes can say where they came from.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from functools import cached_property
@@ -37,8 +38,30 @@ class Literal:
 Condition = tuple[Literal, ...]
 
 
+Until = tuple[Condition, ...]  # holds when any of its conjunctions holds
+
+
 def describe(condition: Condition) -> str:
     return ", ".join(str(lit) for lit in condition) if condition else "always"
+
+
+def describe_until(until: Until) -> str:
+    return " or ".join(describe(c) for c in until)
+
+
+def negate(until: Until) -> list[Condition]:
+    """not (C1 or C2 or ...) as conjunctions: one literal of each Ci negated, every
+    combination, leaving out those that need X and not X (they never hold)."""
+    out: list[Condition] = []
+    for pick in itertools.product(*until):
+        lits = tuple(dict.fromkeys((lit.predicate, not lit.positive) for lit in pick))
+        names = [name for name, _ in lits]
+        if len(names) != len(set(names)):
+            continue
+        conj = tuple(Literal(name, pos, pick[0].span) for name, pos in lits)
+        if conj not in out:
+            out.append(conj)
+    return out
 
 
 @dataclass(frozen=True, slots=True)
@@ -87,7 +110,7 @@ class Action:
 @dataclass(frozen=True, slots=True)
 class RunAction:
     action: str
-    until: Condition  # by default the action's desired effects
+    until: Until  # by default the action's desired effects (one conjunction)
     span: Span
 
 
@@ -128,7 +151,7 @@ class Branch:
 @dataclass(frozen=True, slots=True)
 class Loop:
     body: tuple[Step, ...]
-    until: Condition | None  # None: repeat forever
+    until: Until | None  # None: repeat forever
     span: Span
 
 

@@ -273,10 +273,11 @@ class _Coordinator:
         self._immediate(f"{prefix}.start.{step.action}", 1.0,
                         Origin(f"{prefix} starts {step.action}", step.span),
                         [entry], [action, running])
-        until = ir.describe(step.until)
-        self._immediate(f"{prefix}.stop.{step.action}", 1.0,
-                        Origin(f"{prefix} stops {step.action} ({until} holds)", step.span),
-                        [action, running], [exit_], tests=step.until)
+        for conj in step.until:  # `until C or D`: one way to stop for each
+            self._immediate(f"{prefix}.stop.{step.action}", 1.0,
+                            Origin(f"{prefix} stops {step.action} ({ir.describe(conj)} holds)",
+                                   step.span),
+                            [action, running], [exit_], tests=conj)
 
     def _run_task(self, step: ir.RunTask, prefix: str, entry: str, exit_: str) -> None:
         task = self.spec.task(step.task)
@@ -315,14 +316,18 @@ class _Coordinator:
             return
         check = self._control(f"{prefix}.loop", Origin(f"{prefix}: loop body done", step.span))
         self._block(step.body, prefix, entry, check)
-        until = ir.describe(step.until)
-        self._immediate(f"{prefix}.loop.exit", 1.0,
-                        Origin(f"{prefix} leaves the loop ({until} holds)", step.span),
-                        [check], [exit_], tests=step.until)
-        for lit in step.until:  # not (a and b) = (not a) or (not b): one transition each
+        for conj in step.until:
+            self._immediate(f"{prefix}.loop.exit", 1.0,
+                            Origin(f"{prefix} leaves the loop ({ir.describe(conj)} holds)",
+                                   step.span),
+                            [check], [exit_], tests=conj)
+        # not (C1 or C2): one transition per way of breaking every Ci, so that exactly
+        # the markings where no exit holds go round again
+        for conj in ir.negate(step.until):
             self._immediate(f"{prefix}.loop.again", 1.0,
-                            Origin(f"{prefix} repeats the loop ({lit.negated} holds)", step.span),
-                            [check], [entry], tests=(lit.negated,))
+                            Origin(f"{prefix} repeats the loop ({ir.describe(conj)} holds)",
+                                   step.span),
+                            [check], [entry], tests=conj)
 
 
 def _step_name(step: ir.Step) -> str:

@@ -7,6 +7,7 @@ become GK002 diagnostics that name the expected tokens in words.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -33,6 +34,13 @@ def _token_span(file: str, tok: Token) -> Span:
 
 def _meta_span(file: str, meta: Meta) -> Span:
     return Span(file, meta.line, meta.column, meta.end_line, meta.end_column)
+
+
+@dataclass(frozen=True, slots=True)
+class _UntilClause:
+    """Marks an `until` among a step's children (a repeat's body is steps too)."""
+
+    disjuncts: ast.Until
 
 
 class _ToAst(Transformer[Token, Any]):
@@ -118,12 +126,12 @@ class _ToAst(Transformer[Token, Any]):
                           clauses["effects"], clauses.get("rate"), clauses.get("rates", ()))
 
     # -- tasks -------------------------------------------------------------
-    def until_clause(self, c: list[ast.Condition]) -> ast.Condition:
-        return c[0]
+    def until_clause(self, c: list[ast.Condition]) -> _UntilClause:
+        return _UntilClause(tuple(c))
 
     @v_args(meta=True)
     def do_step(self, meta: Meta, children: list[Any]) -> ast.Do:
-        until = children[1] if len(children) > 1 else None
+        until = children[1].disjuncts if len(children) > 1 else None
         return ast.Do(self._name(children[0]), until, self._span(meta))
 
     def block(self, children: list[ast.Step]) -> tuple[ast.Step, ...]:
@@ -148,11 +156,8 @@ class _ToAst(Transformer[Token, Any]):
 
     @v_args(meta=True)
     def repeat_step(self, meta: Meta, children: list[Any]) -> ast.Repeat:
-        until = None
-        if children and isinstance(children[-1], tuple) and (
-            not children[-1] or isinstance(children[-1][0], ast.Literal)
-        ):
-            until = children.pop()
+        until = children.pop().disjuncts if children and isinstance(children[-1],
+                                                                    _UntilClause) else None
         return ast.Repeat(tuple(children), until, self._span(meta))
 
     @v_args(meta=True)

@@ -286,7 +286,8 @@ def _step(scope: _Scope, step: ast.Step, groups: dict[str, ir.Group]) -> ir.Step
         )
         _overlapping_guards(scope, arms, groups)
         return ir.Branch(arms, step.span)
-    until = None if step.until is None else _condition(scope, step.until, groups, "loop exit")
+    until = None if step.until is None else tuple(
+        _condition(scope, c, groups, "loop exit") for c in step.until)
     return ir.Loop(_steps(scope, step.body, groups, "repeat", step.span), until, step.span)
 
 
@@ -301,16 +302,17 @@ def _do(scope: _Scope, step: ast.Do, groups: dict[str, ir.Group]) -> ir.Step:
         return ir.RunTask(name, step.span)
     if isinstance(decl, ast.Action):
         if step.until is None:
-            until = _condition_for_effects(scope, decl.effects)
+            until: ir.Until = (_condition_for_effects(scope, decl.effects),)
         else:
-            until = _condition(scope, step.until, groups, f"'until' of {name}")
+            until = tuple(_condition(scope, c, groups, f"'until' of {name}")
+                          for c in step.until)
         return ir.RunAction(name, until, step.span)
     if decl is None:
         scope.err("GK101", f"undefined action or task '{name}'", step.target.span)
     else:
         scope.err("GK103", f"'{name}' is {scope.a_kind_of(name)}; 'do' takes an action or a "
                   "task", step.target.span)
-    return ir.RunAction(name, (), step.span)
+    return ir.RunAction(name, ((),), step.span)
 
 
 def _choice(scope: _Scope, step: ast.Choose, groups: dict[str, ir.Group]) -> ir.Choice:

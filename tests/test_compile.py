@@ -244,3 +244,18 @@ def test_root_flag_replaces_a_bad_spec_root(tmp_path: Path) -> None:
     assert given.returncode == 0, given.stderr
     assert "r.gk:4:6: warning[GK905]: root 'Nope' is not a declared task" in given.stderr
     assert (tmp_path / "out" / "r.T.pnml").exists()
+
+
+def test_until_or_stops_on_either_and_loops_only_when_neither(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)
+    net = compile_spec(_rel(GOLDEN / "until_or.gk")).net
+    assert net is not None
+    stops = [t for t in net.transitions if ".stop.Catch" in t.label]
+    assert [sorted(_arcs(net, t.id)[0]) for t in stops] == [
+        ["Held", "Keeper.Catch.running", "action.Catch"],
+        ["Keeper.Catch.running", "NOT_Close", "action.Catch"]]
+    exits = [sorted(_arcs(net, t.id)[0]) for t in net.transitions if ".loop.exit" in t.label]
+    assert exits == [["Held", "Keeper.loop"], ["Keeper.loop", "Late"]]
+    again = [sorted(_arcs(net, t.id)[0]) for t in net.transitions if ".loop.again" in t.label]
+    assert again == [["Keeper.loop", "NOT_Held", "NOT_Late"]]

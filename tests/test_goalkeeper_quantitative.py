@@ -43,7 +43,9 @@ def test_estimates_follow_the_measures() -> None:
     assert net is not None
     measures = [parse_measure(net, m) for m in ("E(GKHasBall)", "time(ever BallInGoal)")]
     tokens, time_to = estimate(net, measures, 200, 1, 100.0)
-    assert 0.0 <= tokens.low <= tokens.mean <= tokens.high <= 1.0
+    # a safe place's time-average lies in [0, 1]; its normal-approximation interval
+    # may reach past 1 when the mean is near it
+    assert tokens.low <= tokens.mean <= tokens.high and 0.0 <= tokens.mean <= 1.0
     assert time_to.mean != time_to.mean  # NaN: a finite run gives no mean time to reach
 
 
