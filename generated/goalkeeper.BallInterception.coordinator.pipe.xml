@@ -407,8 +407,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
-<transition id="LeaveGoal.loop.exit">
+<transition id="LeaveGoal.stop.CatchBall_2">
  <graphics><position x="540.0" y="1660.0"/></graphics>
+ <name><value>LeaveGoal.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
+<transition id="LeaveGoal.loop.exit">
+ <graphics><position x="540.0" y="1740.0"/></graphics>
  <name><value>LeaveGoal.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -417,7 +426,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.again">
- <graphics><position x="540.0" y="1740.0"/></graphics>
+ <graphics><position x="540.0" y="1820.0"/></graphics>
  <name><value>LeaveGoal.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -426,7 +435,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.finish">
- <graphics><position x="540.0" y="1820.0"/></graphics>
+ <graphics><position x="540.0" y="1900.0"/></graphics>
  <name><value>LeaveGoal.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -435,7 +444,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.T1">
- <graphics><position x="540.0" y="1900.0"/></graphics>
+ <graphics><position x="540.0" y="1980.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T1</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.45</value></rate>
@@ -444,7 +453,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine">
- <graphics><position x="540.0" y="1980.0"/></graphics>
+ <graphics><position x="620.0" y="140.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -453,7 +462,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine">
- <graphics><position x="620.0" y="140.0"/></graphics>
+ <graphics><position x="620.0" y="220.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -462,7 +471,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.Back">
- <graphics><position x="620.0" y="220.0"/></graphics>
+ <graphics><position x="620.0" y="300.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.Back</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
@@ -471,7 +480,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition">
- <graphics><position x="620.0" y="300.0"/></graphics>
+ <graphics><position x="620.0" y="380.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -480,7 +489,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition">
- <graphics><position x="620.0" y="380.0"/></graphics>
+ <graphics><position x="620.0" y="460.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -489,7 +498,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_2">
- <graphics><position x="620.0" y="460.0"/></graphics>
+ <graphics><position x="620.0" y="540.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -498,7 +507,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_2">
- <graphics><position x="620.0" y="540.0"/></graphics>
+ <graphics><position x="620.0" y="620.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -507,7 +516,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.when.BallInCloseGoal">
- <graphics><position x="620.0" y="620.0"/></graphics>
+ <graphics><position x="620.0" y="700.0"/></graphics>
  <name><value>BallInterception.when.BallInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -516,7 +525,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.GoTowardsTheBall">
- <graphics><position x="620.0" y="700.0"/></graphics>
+ <graphics><position x="620.0" y="780.0"/></graphics>
  <name><value>BallInterception.start.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -525,7 +534,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.GoTowardsTheBall">
- <graphics><position x="620.0" y="780.0"/></graphics>
+ <graphics><position x="620.0" y="860.0"/></graphics>
  <name><value>BallInterception.stop.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -534,7 +543,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.CatchBall">
- <graphics><position x="620.0" y="860.0"/></graphics>
+ <graphics><position x="620.0" y="940.0"/></graphics>
  <name><value>BallInterception.start.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -543,7 +552,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.CatchBall">
- <graphics><position x="620.0" y="940.0"/></graphics>
+ <graphics><position x="620.0" y="1020.0"/></graphics>
  <name><value>BallInterception.stop.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -551,8 +560,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
+<transition id="BallInterception.stop.CatchBall_2">
+ <graphics><position x="620.0" y="1100.0"/></graphics>
+ <name><value>BallInterception.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
 <transition id="BallInterception.when.BallInOffGoal">
- <graphics><position x="620.0" y="1020.0"/></graphics>
+ <graphics><position x="620.0" y="1180.0"/></graphics>
  <name><value>BallInterception.when.BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -561,7 +579,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition_2">
- <graphics><position x="620.0" y="1100.0"/></graphics>
+ <graphics><position x="620.0" y="1260.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -570,7 +588,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition_2">
- <graphics><position x="620.0" y="1180.0"/></graphics>
+ <graphics><position x="620.0" y="1340.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -579,7 +597,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_3">
- <graphics><position x="620.0" y="1260.0"/></graphics>
+ <graphics><position x="620.0" y="1420.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -588,7 +606,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_3">
- <graphics><position x="620.0" y="1340.0"/></graphics>
+ <graphics><position x="620.0" y="1500.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -597,7 +615,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.exit">
- <graphics><position x="620.0" y="1420.0"/></graphics>
+ <graphics><position x="620.0" y="1580.0"/></graphics>
  <name><value>BallInterception.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -606,7 +624,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.again">
- <graphics><position x="620.0" y="1500.0"/></graphics>
+ <graphics><position x="620.0" y="1660.0"/></graphics>
  <name><value>BallInterception.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -615,7 +633,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.finish">
- <graphics><position x="620.0" y="1580.0"/></graphics>
+ <graphics><position x="620.0" y="1740.0"/></graphics>
  <name><value>BallInterception.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -668,6 +686,11 @@
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to LeaveGoal.stop.CatchBall_2" source="action.CatchBall" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall_2" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop.exit to LeaveGoal.end" source="LeaveGoal.loop.exit" target="LeaveGoal.end"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -727,6 +750,11 @@
 <arc id="GKHasBall to BallInterception.stop.CatchBall" source="GKHasBall" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to BallInterception.loop" source="BallInterception.stop.CatchBall" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to GKHasBall" source="BallInterception.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to BallInterception.stop.CatchBall_2" source="action.CatchBall" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall_2" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to BallInterception.stop.CatchBall_2" source="NOT_GKClose2Ball" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to BallInterception.loop" source="BallInterception.stop.CatchBall_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to NOT_GKClose2Ball" source="BallInterception.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInOffGoal" source="BallInterception.begin" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInOffGoal to BallInterception.when.BallInOffGoal" source="BallInOffGoal" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.when.BallInOffGoal to BallInterception.when.BallInOffGoal.held" source="BallInterception.when.BallInOffGoal" target="BallInterception.when.BallInOffGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>

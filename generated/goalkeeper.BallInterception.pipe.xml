@@ -830,8 +830,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
-<transition id="LeaveGoal.loop.exit">
+<transition id="LeaveGoal.stop.CatchBall_2">
  <graphics><position x="1100.0" y="1660.0"/></graphics>
+ <name><value>LeaveGoal.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
+<transition id="LeaveGoal.loop.exit">
+ <graphics><position x="1100.0" y="1740.0"/></graphics>
  <name><value>LeaveGoal.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -840,7 +849,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.again">
- <graphics><position x="1100.0" y="1740.0"/></graphics>
+ <graphics><position x="1100.0" y="1820.0"/></graphics>
  <name><value>LeaveGoal.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -849,7 +858,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.finish">
- <graphics><position x="1100.0" y="1820.0"/></graphics>
+ <graphics><position x="1100.0" y="1900.0"/></graphics>
  <name><value>LeaveGoal.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -858,7 +867,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.T1">
- <graphics><position x="1100.0" y="1900.0"/></graphics>
+ <graphics><position x="1100.0" y="1980.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T1</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.45</value></rate>
@@ -867,7 +876,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine">
- <graphics><position x="1100.0" y="1980.0"/></graphics>
+ <graphics><position x="1180.0" y="140.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -876,7 +885,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine">
- <graphics><position x="1180.0" y="140.0"/></graphics>
+ <graphics><position x="1180.0" y="220.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -885,7 +894,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.Back">
- <graphics><position x="1180.0" y="220.0"/></graphics>
+ <graphics><position x="1180.0" y="300.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.Back</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
@@ -894,7 +903,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition">
- <graphics><position x="1180.0" y="300.0"/></graphics>
+ <graphics><position x="1180.0" y="380.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -903,7 +912,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition">
- <graphics><position x="1180.0" y="380.0"/></graphics>
+ <graphics><position x="1180.0" y="460.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -912,7 +921,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_2">
- <graphics><position x="1180.0" y="460.0"/></graphics>
+ <graphics><position x="1180.0" y="540.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -921,7 +930,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_2">
- <graphics><position x="1180.0" y="540.0"/></graphics>
+ <graphics><position x="1180.0" y="620.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -930,7 +939,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.when.BallInCloseGoal">
- <graphics><position x="1180.0" y="620.0"/></graphics>
+ <graphics><position x="1180.0" y="700.0"/></graphics>
  <name><value>BallInterception.when.BallInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -939,7 +948,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.GoTowardsTheBall">
- <graphics><position x="1180.0" y="700.0"/></graphics>
+ <graphics><position x="1180.0" y="780.0"/></graphics>
  <name><value>BallInterception.start.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -948,7 +957,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.GoTowardsTheBall">
- <graphics><position x="1180.0" y="780.0"/></graphics>
+ <graphics><position x="1180.0" y="860.0"/></graphics>
  <name><value>BallInterception.stop.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -957,7 +966,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.CatchBall">
- <graphics><position x="1180.0" y="860.0"/></graphics>
+ <graphics><position x="1180.0" y="940.0"/></graphics>
  <name><value>BallInterception.start.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -966,7 +975,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.CatchBall">
- <graphics><position x="1180.0" y="940.0"/></graphics>
+ <graphics><position x="1180.0" y="1020.0"/></graphics>
  <name><value>BallInterception.stop.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -974,8 +983,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
+<transition id="BallInterception.stop.CatchBall_2">
+ <graphics><position x="1180.0" y="1100.0"/></graphics>
+ <name><value>BallInterception.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
 <transition id="BallInterception.when.BallInOffGoal">
- <graphics><position x="1180.0" y="1020.0"/></graphics>
+ <graphics><position x="1180.0" y="1180.0"/></graphics>
  <name><value>BallInterception.when.BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -984,7 +1002,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition_2">
- <graphics><position x="1180.0" y="1100.0"/></graphics>
+ <graphics><position x="1180.0" y="1260.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -993,7 +1011,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition_2">
- <graphics><position x="1180.0" y="1180.0"/></graphics>
+ <graphics><position x="1180.0" y="1340.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1002,7 +1020,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_3">
- <graphics><position x="1180.0" y="1260.0"/></graphics>
+ <graphics><position x="1180.0" y="1420.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1011,7 +1029,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_3">
- <graphics><position x="1180.0" y="1340.0"/></graphics>
+ <graphics><position x="1180.0" y="1500.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1020,7 +1038,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.exit">
- <graphics><position x="1180.0" y="1420.0"/></graphics>
+ <graphics><position x="1180.0" y="1580.0"/></graphics>
  <name><value>BallInterception.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1029,7 +1047,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.again">
- <graphics><position x="1180.0" y="1500.0"/></graphics>
+ <graphics><position x="1180.0" y="1660.0"/></graphics>
  <name><value>BallInterception.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1038,7 +1056,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.finish">
- <graphics><position x="1180.0" y="1580.0"/></graphics>
+ <graphics><position x="1180.0" y="1740.0"/></graphics>
  <name><value>BallInterception.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1299,6 +1317,11 @@
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to LeaveGoal.stop.CatchBall_2" source="action.CatchBall" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall_2" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop.exit to LeaveGoal.end" source="LeaveGoal.loop.exit" target="LeaveGoal.end"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -1358,6 +1381,11 @@
 <arc id="GKHasBall to BallInterception.stop.CatchBall" source="GKHasBall" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to BallInterception.loop" source="BallInterception.stop.CatchBall" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to GKHasBall" source="BallInterception.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to BallInterception.stop.CatchBall_2" source="action.CatchBall" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall_2" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to BallInterception.stop.CatchBall_2" source="NOT_GKClose2Ball" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to BallInterception.loop" source="BallInterception.stop.CatchBall_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to NOT_GKClose2Ball" source="BallInterception.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInOffGoal" source="BallInterception.begin" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInOffGoal to BallInterception.when.BallInOffGoal" source="BallInOffGoal" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.when.BallInOffGoal to BallInterception.when.BallInOffGoal.held" source="BallInterception.when.BallInOffGoal" target="BallInterception.when.BallInOffGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>

@@ -611,8 +611,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
-<transition id="LeaveGoal.loop.exit">
+<transition id="LeaveGoal.stop.CatchBall_2">
  <graphics><position x="860.0" y="1820.0"/></graphics>
+ <name><value>LeaveGoal.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
+<transition id="LeaveGoal.loop.exit">
+ <graphics><position x="860.0" y="1900.0"/></graphics>
  <name><value>LeaveGoal.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -621,7 +630,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.again">
- <graphics><position x="860.0" y="1900.0"/></graphics>
+ <graphics><position x="860.0" y="1980.0"/></graphics>
  <name><value>LeaveGoal.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -630,7 +639,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.finish">
- <graphics><position x="860.0" y="1980.0"/></graphics>
+ <graphics><position x="940.0" y="140.0"/></graphics>
  <name><value>LeaveGoal.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -834,6 +843,11 @@
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to LeaveGoal.stop.CatchBall_2" source="action.CatchBall" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall_2" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop.exit to LeaveGoal.end" source="LeaveGoal.loop.exit" target="LeaveGoal.end"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>

@@ -605,8 +605,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
-<transition id="LeaveGoal.loop.exit">
+<transition id="LeaveGoal.stop.CatchBall_2">
  <graphics><position x="620.0" y="1420.0"/></graphics>
+ <name><value>LeaveGoal.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
+<transition id="LeaveGoal.loop.exit">
+ <graphics><position x="620.0" y="1500.0"/></graphics>
  <name><value>LeaveGoal.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -615,7 +624,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.again">
- <graphics><position x="620.0" y="1500.0"/></graphics>
+ <graphics><position x="620.0" y="1580.0"/></graphics>
  <name><value>LeaveGoal.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -624,7 +633,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.finish">
- <graphics><position x="620.0" y="1580.0"/></graphics>
+ <graphics><position x="620.0" y="1660.0"/></graphics>
  <name><value>LeaveGoal.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -633,7 +642,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.T1">
- <graphics><position x="620.0" y="1660.0"/></graphics>
+ <graphics><position x="620.0" y="1740.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T1</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.45</value></rate>
@@ -642,7 +651,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine">
- <graphics><position x="620.0" y="1740.0"/></graphics>
+ <graphics><position x="620.0" y="1820.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -651,7 +660,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine">
- <graphics><position x="620.0" y="1820.0"/></graphics>
+ <graphics><position x="620.0" y="1900.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -660,7 +669,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.Back">
- <graphics><position x="620.0" y="1900.0"/></graphics>
+ <graphics><position x="620.0" y="1980.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.Back</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
@@ -669,7 +678,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition">
- <graphics><position x="620.0" y="1980.0"/></graphics>
+ <graphics><position x="700.0" y="140.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -678,7 +687,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition">
- <graphics><position x="700.0" y="140.0"/></graphics>
+ <graphics><position x="700.0" y="220.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -687,7 +696,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_2">
- <graphics><position x="700.0" y="220.0"/></graphics>
+ <graphics><position x="700.0" y="300.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -696,7 +705,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_2">
- <graphics><position x="700.0" y="300.0"/></graphics>
+ <graphics><position x="700.0" y="380.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -705,7 +714,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.when.BallInCloseGoal">
- <graphics><position x="700.0" y="380.0"/></graphics>
+ <graphics><position x="700.0" y="460.0"/></graphics>
  <name><value>BallInterception.when.BallInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -714,7 +723,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.GoTowardsTheBall">
- <graphics><position x="700.0" y="460.0"/></graphics>
+ <graphics><position x="700.0" y="540.0"/></graphics>
  <name><value>BallInterception.start.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -723,7 +732,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.GoTowardsTheBall">
- <graphics><position x="700.0" y="540.0"/></graphics>
+ <graphics><position x="700.0" y="620.0"/></graphics>
  <name><value>BallInterception.stop.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -732,7 +741,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.CatchBall">
- <graphics><position x="700.0" y="620.0"/></graphics>
+ <graphics><position x="700.0" y="700.0"/></graphics>
  <name><value>BallInterception.start.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -741,7 +750,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.CatchBall">
- <graphics><position x="700.0" y="700.0"/></graphics>
+ <graphics><position x="700.0" y="780.0"/></graphics>
  <name><value>BallInterception.stop.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -749,8 +758,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
+<transition id="BallInterception.stop.CatchBall_2">
+ <graphics><position x="700.0" y="860.0"/></graphics>
+ <name><value>BallInterception.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
 <transition id="BallInterception.when.BallInOffGoal">
- <graphics><position x="700.0" y="780.0"/></graphics>
+ <graphics><position x="700.0" y="940.0"/></graphics>
  <name><value>BallInterception.when.BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -759,7 +777,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition_2">
- <graphics><position x="700.0" y="860.0"/></graphics>
+ <graphics><position x="700.0" y="1020.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -768,7 +786,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition_2">
- <graphics><position x="700.0" y="940.0"/></graphics>
+ <graphics><position x="700.0" y="1100.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -777,7 +795,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_3">
- <graphics><position x="700.0" y="1020.0"/></graphics>
+ <graphics><position x="700.0" y="1180.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -786,7 +804,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_3">
- <graphics><position x="700.0" y="1100.0"/></graphics>
+ <graphics><position x="700.0" y="1260.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -795,7 +813,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.exit">
- <graphics><position x="700.0" y="1180.0"/></graphics>
+ <graphics><position x="700.0" y="1340.0"/></graphics>
  <name><value>BallInterception.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -804,7 +822,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.again">
- <graphics><position x="700.0" y="1260.0"/></graphics>
+ <graphics><position x="700.0" y="1420.0"/></graphics>
  <name><value>BallInterception.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -813,7 +831,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.finish">
- <graphics><position x="700.0" y="1340.0"/></graphics>
+ <graphics><position x="700.0" y="1500.0"/></graphics>
  <name><value>BallInterception.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -822,7 +840,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.when.NOT_GKSeeBall">
- <graphics><position x="700.0" y="1420.0"/></graphics>
+ <graphics><position x="700.0" y="1580.0"/></graphics>
  <name><value>GKDefend.when.NOT_GKSeeBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -831,7 +849,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.start.Go2HomePosition">
- <graphics><position x="700.0" y="1500.0"/></graphics>
+ <graphics><position x="700.0" y="1660.0"/></graphics>
  <name><value>GKDefend.start.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -840,7 +858,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.stop.Go2HomePosition">
- <graphics><position x="700.0" y="1580.0"/></graphics>
+ <graphics><position x="700.0" y="1740.0"/></graphics>
  <name><value>GKDefend.stop.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -849,7 +867,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.finish">
- <graphics><position x="700.0" y="1660.0"/></graphics>
+ <graphics><position x="700.0" y="1820.0"/></graphics>
  <name><value>GKDefend.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -858,7 +876,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.when.GKHasBall">
- <graphics><position x="700.0" y="1740.0"/></graphics>
+ <graphics><position x="700.0" y="1900.0"/></graphics>
  <name><value>GKTask.when.GKHasBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -867,7 +885,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.call.DistributeBall2Teammates">
- <graphics><position x="700.0" y="1820.0"/></graphics>
+ <graphics><position x="700.0" y="1980.0"/></graphics>
  <name><value>GKTask.call.DistributeBall2Teammates</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -876,7 +894,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DistributeBall2Teammates.start.KickBall">
- <graphics><position x="700.0" y="1900.0"/></graphics>
+ <graphics><position x="780.0" y="140.0"/></graphics>
  <name><value>DistributeBall2Teammates.start.KickBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -885,7 +903,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DistributeBall2Teammates.stop.KickBall">
- <graphics><position x="700.0" y="1980.0"/></graphics>
+ <graphics><position x="780.0" y="220.0"/></graphics>
  <name><value>DistributeBall2Teammates.stop.KickBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -894,7 +912,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DistributeBall2Teammates.finish">
- <graphics><position x="780.0" y="140.0"/></graphics>
+ <graphics><position x="780.0" y="300.0"/></graphics>
  <name><value>DistributeBall2Teammates.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -903,7 +921,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.loop.exit">
- <graphics><position x="780.0" y="220.0"/></graphics>
+ <graphics><position x="780.0" y="380.0"/></graphics>
  <name><value>GKTask.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -912,7 +930,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.loop.again">
- <graphics><position x="780.0" y="300.0"/></graphics>
+ <graphics><position x="780.0" y="460.0"/></graphics>
  <name><value>GKTask.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -921,7 +939,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.call.GKStop">
- <graphics><position x="780.0" y="380.0"/></graphics>
+ <graphics><position x="780.0" y="540.0"/></graphics>
  <name><value>GKTask.call.GKStop</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -930,7 +948,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStop.start.StopGK">
- <graphics><position x="780.0" y="460.0"/></graphics>
+ <graphics><position x="780.0" y="620.0"/></graphics>
  <name><value>GKStop.start.StopGK</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -939,7 +957,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStop.stop.StopGK">
- <graphics><position x="780.0" y="540.0"/></graphics>
+ <graphics><position x="780.0" y="700.0"/></graphics>
  <name><value>GKStop.stop.StopGK</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -948,7 +966,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStop.finish">
- <graphics><position x="780.0" y="620.0"/></graphics>
+ <graphics><position x="780.0" y="780.0"/></graphics>
  <name><value>GKStop.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -957,7 +975,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.finish">
- <graphics><position x="780.0" y="700.0"/></graphics>
+ <graphics><position x="780.0" y="860.0"/></graphics>
  <name><value>GKTask.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1024,6 +1042,11 @@
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to LeaveGoal.stop.CatchBall_2" source="action.CatchBall" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall_2" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop.exit to LeaveGoal.end" source="LeaveGoal.loop.exit" target="LeaveGoal.end"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -1083,6 +1106,11 @@
 <arc id="GKHasBall to BallInterception.stop.CatchBall" source="GKHasBall" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to BallInterception.loop" source="BallInterception.stop.CatchBall" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to GKHasBall" source="BallInterception.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to BallInterception.stop.CatchBall_2" source="action.CatchBall" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall_2" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to BallInterception.stop.CatchBall_2" source="NOT_GKClose2Ball" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to BallInterception.loop" source="BallInterception.stop.CatchBall_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to NOT_GKClose2Ball" source="BallInterception.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInOffGoal" source="BallInterception.begin" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInOffGoal to BallInterception.when.BallInOffGoal" source="BallInOffGoal" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.when.BallInOffGoal to BallInterception.when.BallInOffGoal.held" source="BallInterception.when.BallInOffGoal" target="BallInterception.when.BallInOffGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>

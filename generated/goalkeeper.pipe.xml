@@ -1007,8 +1007,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
-<transition id="LeaveGoal.loop.exit">
+<transition id="LeaveGoal.stop.CatchBall_2">
  <graphics><position x="1180.0" y="1420.0"/></graphics>
+ <name><value>LeaveGoal.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
+<transition id="LeaveGoal.loop.exit">
+ <graphics><position x="1180.0" y="1500.0"/></graphics>
  <name><value>LeaveGoal.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1017,7 +1026,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.again">
- <graphics><position x="1180.0" y="1500.0"/></graphics>
+ <graphics><position x="1180.0" y="1580.0"/></graphics>
  <name><value>LeaveGoal.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1026,7 +1035,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.finish">
- <graphics><position x="1180.0" y="1580.0"/></graphics>
+ <graphics><position x="1180.0" y="1660.0"/></graphics>
  <name><value>LeaveGoal.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1035,7 +1044,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.T1">
- <graphics><position x="1180.0" y="1660.0"/></graphics>
+ <graphics><position x="1180.0" y="1740.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T1</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.45</value></rate>
@@ -1044,7 +1053,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine">
- <graphics><position x="1180.0" y="1740.0"/></graphics>
+ <graphics><position x="1180.0" y="1820.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1053,7 +1062,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine">
- <graphics><position x="1180.0" y="1820.0"/></graphics>
+ <graphics><position x="1180.0" y="1900.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1062,7 +1071,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.Back">
- <graphics><position x="1180.0" y="1900.0"/></graphics>
+ <graphics><position x="1180.0" y="1980.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.Back</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
@@ -1071,7 +1080,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition">
- <graphics><position x="1180.0" y="1980.0"/></graphics>
+ <graphics><position x="1260.0" y="140.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1080,7 +1089,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition">
- <graphics><position x="1260.0" y="140.0"/></graphics>
+ <graphics><position x="1260.0" y="220.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1089,7 +1098,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_2">
- <graphics><position x="1260.0" y="220.0"/></graphics>
+ <graphics><position x="1260.0" y="300.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1098,7 +1107,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_2">
- <graphics><position x="1260.0" y="300.0"/></graphics>
+ <graphics><position x="1260.0" y="380.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1107,7 +1116,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.when.BallInCloseGoal">
- <graphics><position x="1260.0" y="380.0"/></graphics>
+ <graphics><position x="1260.0" y="460.0"/></graphics>
  <name><value>BallInterception.when.BallInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1116,7 +1125,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.GoTowardsTheBall">
- <graphics><position x="1260.0" y="460.0"/></graphics>
+ <graphics><position x="1260.0" y="540.0"/></graphics>
  <name><value>BallInterception.start.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1125,7 +1134,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.GoTowardsTheBall">
- <graphics><position x="1260.0" y="540.0"/></graphics>
+ <graphics><position x="1260.0" y="620.0"/></graphics>
  <name><value>BallInterception.stop.GoTowardsTheBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1134,7 +1143,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.CatchBall">
- <graphics><position x="1260.0" y="620.0"/></graphics>
+ <graphics><position x="1260.0" y="700.0"/></graphics>
  <name><value>BallInterception.start.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1143,7 +1152,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.CatchBall">
- <graphics><position x="1260.0" y="700.0"/></graphics>
+ <graphics><position x="1260.0" y="780.0"/></graphics>
  <name><value>BallInterception.stop.CatchBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1151,8 +1160,17 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
+<transition id="BallInterception.stop.CatchBall_2">
+ <graphics><position x="1260.0" y="860.0"/></graphics>
+ <name><value>BallInterception.stop.CatchBall#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>1.0</value></rate>
+ <timed><value>false</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
 <transition id="BallInterception.when.BallInOffGoal">
- <graphics><position x="1260.0" y="780.0"/></graphics>
+ <graphics><position x="1260.0" y="940.0"/></graphics>
  <name><value>BallInterception.when.BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1161,7 +1179,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition_2">
- <graphics><position x="1260.0" y="860.0"/></graphics>
+ <graphics><position x="1260.0" y="1020.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1170,7 +1188,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition_2">
- <graphics><position x="1260.0" y="940.0"/></graphics>
+ <graphics><position x="1260.0" y="1100.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition#2</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1179,7 +1197,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_3">
- <graphics><position x="1260.0" y="1020.0"/></graphics>
+ <graphics><position x="1260.0" y="1180.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1188,7 +1206,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_3">
- <graphics><position x="1260.0" y="1100.0"/></graphics>
+ <graphics><position x="1260.0" y="1260.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#3</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1197,7 +1215,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.exit">
- <graphics><position x="1260.0" y="1180.0"/></graphics>
+ <graphics><position x="1260.0" y="1340.0"/></graphics>
  <name><value>BallInterception.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1206,7 +1224,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.again">
- <graphics><position x="1260.0" y="1260.0"/></graphics>
+ <graphics><position x="1260.0" y="1420.0"/></graphics>
  <name><value>BallInterception.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1215,7 +1233,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.finish">
- <graphics><position x="1260.0" y="1340.0"/></graphics>
+ <graphics><position x="1260.0" y="1500.0"/></graphics>
  <name><value>BallInterception.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1224,7 +1242,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.when.NOT_GKSeeBall">
- <graphics><position x="1260.0" y="1420.0"/></graphics>
+ <graphics><position x="1260.0" y="1580.0"/></graphics>
  <name><value>GKDefend.when.NOT_GKSeeBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1233,7 +1251,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.start.Go2HomePosition">
- <graphics><position x="1260.0" y="1500.0"/></graphics>
+ <graphics><position x="1260.0" y="1660.0"/></graphics>
  <name><value>GKDefend.start.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1242,7 +1260,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.stop.Go2HomePosition">
- <graphics><position x="1260.0" y="1580.0"/></graphics>
+ <graphics><position x="1260.0" y="1740.0"/></graphics>
  <name><value>GKDefend.stop.Go2HomePosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1251,7 +1269,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKDefend.finish">
- <graphics><position x="1260.0" y="1660.0"/></graphics>
+ <graphics><position x="1260.0" y="1820.0"/></graphics>
  <name><value>GKDefend.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1260,7 +1278,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.when.GKHasBall">
- <graphics><position x="1260.0" y="1740.0"/></graphics>
+ <graphics><position x="1260.0" y="1900.0"/></graphics>
  <name><value>GKTask.when.GKHasBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1269,7 +1287,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.call.DistributeBall2Teammates">
- <graphics><position x="1260.0" y="1820.0"/></graphics>
+ <graphics><position x="1260.0" y="1980.0"/></graphics>
  <name><value>GKTask.call.DistributeBall2Teammates</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1278,7 +1296,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DistributeBall2Teammates.start.KickBall">
- <graphics><position x="1260.0" y="1900.0"/></graphics>
+ <graphics><position x="1340.0" y="140.0"/></graphics>
  <name><value>DistributeBall2Teammates.start.KickBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1287,7 +1305,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DistributeBall2Teammates.stop.KickBall">
- <graphics><position x="1260.0" y="1980.0"/></graphics>
+ <graphics><position x="1340.0" y="220.0"/></graphics>
  <name><value>DistributeBall2Teammates.stop.KickBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1296,7 +1314,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DistributeBall2Teammates.finish">
- <graphics><position x="1340.0" y="140.0"/></graphics>
+ <graphics><position x="1340.0" y="300.0"/></graphics>
  <name><value>DistributeBall2Teammates.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1305,7 +1323,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.loop.exit">
- <graphics><position x="1340.0" y="220.0"/></graphics>
+ <graphics><position x="1340.0" y="380.0"/></graphics>
  <name><value>GKTask.loop.exit</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1314,7 +1332,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.loop.again">
- <graphics><position x="1340.0" y="300.0"/></graphics>
+ <graphics><position x="1340.0" y="460.0"/></graphics>
  <name><value>GKTask.loop.again</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1323,7 +1341,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.call.GKStop">
- <graphics><position x="1340.0" y="380.0"/></graphics>
+ <graphics><position x="1340.0" y="540.0"/></graphics>
  <name><value>GKTask.call.GKStop</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1332,7 +1350,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStop.start.StopGK">
- <graphics><position x="1340.0" y="460.0"/></graphics>
+ <graphics><position x="1340.0" y="620.0"/></graphics>
  <name><value>GKStop.start.StopGK</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1341,7 +1359,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStop.stop.StopGK">
- <graphics><position x="1340.0" y="540.0"/></graphics>
+ <graphics><position x="1340.0" y="700.0"/></graphics>
  <name><value>GKStop.stop.StopGK</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1350,7 +1368,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStop.finish">
- <graphics><position x="1340.0" y="620.0"/></graphics>
+ <graphics><position x="1340.0" y="780.0"/></graphics>
  <name><value>GKStop.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1359,7 +1377,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKTask.finish">
- <graphics><position x="1340.0" y="700.0"/></graphics>
+ <graphics><position x="1340.0" y="860.0"/></graphics>
  <name><value>GKTask.finish</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1638,6 +1656,11 @@
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to LeaveGoal.stop.CatchBall_2" source="action.CatchBall" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall_2" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="LeaveGoal.loop.exit to LeaveGoal.end" source="LeaveGoal.loop.exit" target="LeaveGoal.end"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -1697,6 +1720,11 @@
 <arc id="GKHasBall to BallInterception.stop.CatchBall" source="GKHasBall" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to BallInterception.loop" source="BallInterception.stop.CatchBall" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.stop.CatchBall to GKHasBall" source="BallInterception.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="action.CatchBall to BallInterception.stop.CatchBall_2" source="action.CatchBall" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall_2" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKClose2Ball to BallInterception.stop.CatchBall_2" source="NOT_GKClose2Ball" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to BallInterception.loop" source="BallInterception.stop.CatchBall_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallInterception.stop.CatchBall_2 to NOT_GKClose2Ball" source="BallInterception.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInOffGoal" source="BallInterception.begin" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInOffGoal to BallInterception.when.BallInOffGoal" source="BallInOffGoal" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInterception.when.BallInOffGoal to BallInterception.when.BallInOffGoal.held" source="BallInterception.when.BallInOffGoal" target="BallInterception.when.BallInOffGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
