@@ -164,6 +164,10 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _w("GK905", "spec root replaced",
        "The spec's `root` names no task, but --root chose another one, so the build goes "
        "on. Fix or remove the spec's `root` line."),
+    _w("GK906", "rate not used",
+       "A per-effect rate is given for `not Y` where Y leaves an exclusive group because the "
+       "same action makes another member true: that is one move of the group's token, at "
+       "the rate of the member made true, so the rate for `not Y` is never used."),
     _w("GK904", "overlapping branch guards",
        "Two arms of a branch can be enabled at once; the choice between them is then made by "
        "equal weights. Make the guards exclusive, or use a choice point to say so."),

@@ -99,8 +99,12 @@ def _leaving_members(spec: ir.Spec, condition: ir.Condition, made_true: ir.Liter
     known = [c.predicate for c in condition
              if c.positive and c.predicate in group.members and c.predicate != made_true.predicate]
     excluded = {c.predicate for c in condition if not c.positive}
-    pool = said_false or [m for m in group.members if m != made_true.predicate]
-    return [m for m in pool if m not in excluded and (not known or m in known)]
+    possible = known or [m for m in group.members
+                         if m != made_true.predicate and m not in excluded]
+    # `not Y` in the effects narrows the candidates to Y; when Y cannot be the one
+    # holding (the condition names another), `not Y` holds already and the
+    # member that does hold is the one moved
+    return [m for m in said_false if m in possible] or possible
 
 
 def _can_fire(b: NetBuilder, takes: list[str]) -> bool:

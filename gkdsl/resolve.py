@@ -63,6 +63,22 @@ def _decl_name(item: ast.Item) -> ast.Name | None:
 
 
 def _declare(scope: _Scope, items: Iterable[ast.Item]) -> None:
+    _declare_names(scope, items)
+    _negation_clashes(scope, items)
+
+
+def _negation_clashes(scope: _Scope, items: Iterable[ast.Item]) -> None:
+    """A predicate NOT_X would share the place predicate.NOT_X with X's negation."""
+    predicates = {i.name.text for i in items if isinstance(i, ast.PredicateDecl)}
+    for item in items:
+        if isinstance(item, ast.PredicateDecl) and item.name.text.startswith("NOT_") \
+                and item.name.text[4:] in predicates:
+            scope.err("GK102", f"predicate {item.name.text} would share its place with the "
+                      f"negation of predicate {item.name.text[4:]} (predicate.NOT_"
+                      f"{item.name.text[4:]}); rename it", item.name.span)
+
+
+def _declare_names(scope: _Scope, items: Iterable[ast.Item]) -> None:
     for item in items:
         name = _decl_name(item)
         if name is None:
@@ -243,14 +259,35 @@ def _action(scope: _Scope, a: ast.Action, groups: dict[str, ir.Group]) -> ir.Act
     return ir.Action(a.name.text, running, _effect_rates(scope, a, desired), a.name.span)
 
 
+def _moved_by_a_member(scope: _Scope, desired: ir.Condition) -> dict[tuple[str, bool], str]:
+    """Effects `not Y` whose group has a member made true by the same effects:
+    they are part of that member's move, at its rate (layers.effect_units)."""
+    groups: dict[str, str] = {}
+    for item in scope.decls.values():
+        if isinstance(item, ast.Exclusive):
+            groups.update((m.text, item.name.text) for m in item.members)
+    made_true = {groups[lit.predicate] for lit in desired
+                 if lit.positive and lit.predicate in groups}
+    return {(lit.predicate, False): groups[lit.predicate] for lit in desired
+            if not lit.positive and groups.get(lit.predicate) in made_true}
+
+
 def _effect_rates(scope: _Scope, a: ast.Action, desired: ir.Condition) -> tuple[ir.Effect, ...]:
     if a.rate is not None:
         rate = _number(scope, a.rate, "rate")
         return tuple(ir.Effect(lit, rate) for lit in desired)
     given: dict[tuple[str, bool], ir.Number] = {}
+    moved = _moved_by_a_member(scope, desired)
     for er in a.effect_rates:
         key = (er.literal.name.text, er.literal.positive)
         rate = _number(scope, er.rate, "rate")
+        if key in given:
+            scope.err("GK102", f"two rates for effect {'' if key[1] else 'not '}{key[0]}",
+                      er.literal.span)
+        if key in moved:
+            scope.warn("GK906", f"the rate for 'not {key[0]}' is not used: within exclusive "
+                       f"group {moved[key]} the move happens at the rate of the member made "
+                       "true", er.literal.span)
         if not any((d.predicate, d.positive) == key for d in desired):
             scope.err("GK302", f"rate given for '{'' if key[1] else 'not '}{key[0]}', which is "
                       f"not an effect of {a.name.text}", er.literal.span)
@@ -258,6 +295,8 @@ def _effect_rates(scope: _Scope, a: ast.Action, desired: ir.Condition) -> tuple[
     effects = []
     for lit in desired:
         found = given.get((lit.predicate, lit.positive))
+        if found is None and (lit.predicate, lit.positive) in moved:
+            found = ir.Number(1.0, lit.span)  # unused: the member made true sets the rate
         if found is None:
             scope.err("GK303", f"no rate for effect {lit} of action {a.name.text}", lit.span)
             found = ir.Number(1.0, lit.span)

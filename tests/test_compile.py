@@ -259,3 +259,16 @@ def test_until_or_stops_on_either_and_loops_only_when_neither(
     assert exits == [["Held", "Keeper.loop"], ["Keeper.loop", "Late"]]
     again = [sorted(_arcs(net, t.id)[0]) for t in net.transitions if ".loop.again" in t.label]
     assert again == [["Keeper.loop", "NOT_Held", "NOT_Late"]]
+
+
+def test_a_group_effect_naming_a_member_that_cannot_hold_moves_the_one_that_does(
+        tmp_path: Path) -> None:
+    """`running A effects B, not C`: C cannot hold (A does), so `not C` holds
+    already and the move is A -> B (it was once silently dropped)."""
+    (tmp_path / "e.gk").write_text(
+        "predicate A = true, B, C\nexclusive G { A, B, C }\n"
+        "action Mv { running A effects B, not C rate 1 }\ntask T { do Mv }\nroot T\n",
+        encoding="utf-8")
+    net = compile_spec(tmp_path / "e.gk").net
+    assert net is not None
+    assert _arcs(net, "Mv.B") == ({"action.Mv", "A", "NOT_B"}, {"action.Mv", "NOT_A", "B"})

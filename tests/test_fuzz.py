@@ -304,7 +304,8 @@ def test_valid_specs_compile_with_one_token_per_predicate_and_group(
         pytest.fail("a valid spec was refused:\n" + "\n".join(d.message for d in exc.diagnostics)
                     + "\n" + spec.text)
     assert isinstance(unit.net, Net)
-    assert {w.code for w in unit.warnings} <= {"GK901", "GK902", "GK903", "GK904"}, unit.warnings
+    assert {w.code for w in unit.warnings} <= {"GK901", "GK902", "GK903", "GK904", "GK906"}, \
+        unit.warnings
     assert_predicate_invariants(unit.net, spec.predicates, spec.groups)
     render(unit.net, Format.PNML)
 
