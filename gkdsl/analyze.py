@@ -137,8 +137,11 @@ def _transient(model: ExactModel, measures: Sequence[Measure], times: Sequence[f
     return tuple(out)
 
 
-def _num(x: float) -> float | str:
-    return x if math.isfinite(x) else ("inf" if x > 0 else "nan")
+def _num(x: float) -> float | str | None:
+    """Strict JSON: an infinite mean time is "inf", an undefined figure null."""
+    if math.isfinite(x):
+        return x
+    return "inf" if x > 0 else None
 
 
 def to_json(r: AnalysisReport) -> dict[str, Any]:

@@ -17,7 +17,14 @@ from typing import Any
 import numpy as np
 
 from gkdsl import ir
-from gkdsl.graph import Condition, NetProperty, PlaceTest, PropertyKind, Semantics
+from gkdsl.graph import (
+    Condition,
+    NetProperty,
+    PlaceTest,
+    PropertyKind,
+    ReachabilityGraph,
+    Semantics,
+)
 from gkdsl.invariants import InvariantCheck, Semiflows, check_invariant, p_semiflows, t_semiflows
 from gkdsl.net import Net, Transition
 from gkdsl.netbuild import predicate_id, predicate_label
@@ -78,10 +85,13 @@ class CheckReport:
     results: tuple[PropertyResult, ...]
     dead_marking_text: tuple[str, ...]
     seconds: float
+    # GSPN only: groups of vanishing markings that immediate transitions never leave,
+    # each as (a marking of it, a shortest trace to it, the transitions that loop)
+    timeless_traps: tuple[tuple[str, tuple[int, ...], tuple[str, ...]], ...] = ()
 
     @property
     def ok(self) -> bool:
-        return all(r.holds for r in self.results) and all(
+        return not self.timeless_traps and all(r.holds for r in self.results) and all(
             c.conserved and c.constant == claim.expected for claim, c in self.claims)
 
 
@@ -153,6 +163,7 @@ def run_check(target: CheckTarget, semantics: Semantics = Semantics.GSPN,
     claims = tuple((c, check_invariant(net, dict(c.weights))) for c in target.claims)
     vanishing = int(np.count_nonzero(graph.vanishing))
     shown = tuple(describe_marking(net, d.marking) for d in (*dead.deadlocks, *dead.terminal))
+    traps = timeless_traps(graph) if semantics is Semantics.GSPN else ()
     return CheckReport(
         target=target, semantics=semantics, states=graph.states, edges=graph.edges,
         tangible=graph.states - vanishing, vanishing=vanishing, bounds=bounds(graph),
@@ -161,7 +172,41 @@ def run_check(target: CheckTarget, semantics: Semantics = Semantics.GSPN,
         stable=stable_places(graph), p_invariants=p_semiflows(net),
         t_invariants=t_semiflows(net), claims=claims, results=results,
         dead_marking_text=shown, seconds=time.perf_counter() - started,
+        timeless_traps=traps,
     )
+
+
+def timeless_traps(graph: ReachabilityGraph
+                   ) -> tuple[tuple[str, tuple[int, ...], tuple[str, ...]], ...]:
+    """Bottom strongly connected components made only of vanishing markings: once
+    there, immediate transitions fire forever and time never passes."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    from gkdsl.statespace import shortest_path
+
+    n = graph.states
+    if n == 0 or not graph.vanishing.any():
+        return ()
+    adjacency = csr_matrix((np.ones(graph.edges), (graph.src, graph.dst)), shape=(n, n))
+    count, labels = connected_components(adjacency, directed=True, connection="strong")
+    leaves = np.zeros(count, dtype=bool)
+    crossing = labels[graph.src] != labels[graph.dst]
+    leaves[labels[graph.src[crossing]]] = True
+    has_edge = np.zeros(count, dtype=bool)
+    has_edge[labels[graph.src]] = True
+    all_vanishing = np.ones(count, dtype=bool)
+    np.logical_and.at(all_vanishing, labels, graph.vanishing)
+    traps = []
+    for k in np.flatnonzero(~leaves & has_edge & all_vanishing)[:REPORTED_DEAD_MARKINGS]:
+        members = np.flatnonzero(labels == k)
+        state = int(members.min())
+        inside = np.isin(graph.src, members)
+        names = tuple(sorted({graph.net.transitions[t].id
+                              for t in np.unique(graph.transition[inside])}))
+        traps.append((describe_marking(graph.net, graph.markings[state].tolist()),
+                      tuple(shortest_path(graph, state)), names))
+    return tuple(traps)
 
 
 # -- words ----------------------------------------------------------------------
@@ -210,6 +255,20 @@ def _dead_section(report: CheckReport) -> list[str]:
         lines.append(f"  terminal {i}: {text}")
     if dead.terminal_count > TERMINAL_SHOWN:
         lines.append(f"  ({dead.terminal_count - TERMINAL_SHOWN} more terminal markings)")
+    return lines
+
+
+def _traps_section(report: CheckReport) -> list[str]:
+    if not report.timeless_traps:
+        return []
+    net = report.target.net
+    lines = [f"TIMELESS TRAPS: {len(report.timeless_traps)} (immediate transitions fire "
+             "forever and time never passes; give the looping steps an `until` that lasts)"]
+    for i, (marking, trace, names) in enumerate(report.timeless_traps, start=1):
+        lines.append(f"  trap {i}: {marking}")
+        lines.append(f"    looping: {', '.join(names)}")
+        lines.append(f"    reached by {len(trace)} firings:")
+        lines += trace_lines(net, trace)
     return lines
 
 
@@ -286,8 +345,8 @@ def render_text(report: CheckReport) -> str:
         + f"; T-invariants: {len(report.t_invariants.flows)} minimal"
         + ("" if report.t_invariants.complete else f" ({report.t_invariants.message})"),
     ]
-    body = [*_claims_section(report), *_dead_section(report), *_liveness_section(report),
-            *_properties_section(report)]
+    body = [*_claims_section(report), *_dead_section(report), *_traps_section(report),
+            *_liveness_section(report), *_properties_section(report)]
     verdict = "all declared properties hold" if report.ok else "some properties FAIL"
     return "\n".join([*head, *body, f"{verdict} ({report.seconds:.2f} s)"]) + "\n"
 
@@ -325,6 +384,9 @@ def to_json(report: CheckReport) -> dict[str, Any]:
                         "trace": None if r.trace is None
                         else [net.transitions[t].id for t in r.trace]}
                        for r in report.results],
+        "timeless_traps": [{"marking": m, "looping": list(names),
+                            "trace": [net.transitions[t].id for t in trace]}
+                           for m, trace, names in report.timeless_traps],
         "ok": report.ok, "seconds": round(report.seconds, 6),
     }
 

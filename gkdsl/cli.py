@@ -121,6 +121,8 @@ def _formats(text: str) -> tuple[Format, ...]:
 
 def _build_parser() -> _Parser:
     p = _Parser(prog="gkdsl", description="Compile and analyse robot task Petri nets.")
+    from gkdsl import __version__
+    p.add_argument("--version", action="version", version=f"gkdsl {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     c = sub.add_parser("compile", help="compile a .gk spec to PNML (PIPE and ISO) and dot")

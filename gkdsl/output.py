@@ -19,6 +19,11 @@ def write_all(files: Mapping[Path, str | bytes]) -> None:
     staged: list[tuple[str, Path]] = []
     try:
         for path, text in files.items():
+            if path.is_dir():
+                raise error("GK001", f"cannot write {path}: it is a directory; give a file name")
+            if path.parent.exists() and not path.parent.is_dir():
+                raise error("GK001", f"cannot write {path}: {path.parent} is a file, not a "
+                            "directory")
             try:
                 path.parent.mkdir(parents=True, exist_ok=True)
                 fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -39,6 +40,24 @@ def _analyze(args: argparse.Namespace, sources: SourceCache) -> int:
     else:
         print(analysis.render_text(report), end="")
     return EXIT_OK
+
+
+def _horizon(text: str) -> float:
+    value = _time_value(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"a horizon must be a positive time, got {text}")
+    return value
+
+
+def _runs(text: str) -> int:
+    value = _positive_int(text)
+    if value < 2:
+        raise argparse.ArgumentTypeError("a confidence interval needs at least 2 runs")
+    return value
+
+
+def _runs_or_none(text: str) -> int:
+    return 0 if text.strip() == "0" else _runs(text)
 
 
 def _time_value(text: str) -> float:
@@ -104,20 +123,21 @@ def _simulate(args: argparse.Namespace, sources: SourceCache) -> int:
     return EXIT_OK
 
 
-def _estimate_json(e: object) -> dict[str, float | str]:
+def _estimate_json(e: object) -> dict[str, float | None]:
+    """Strict JSON: a figure simulation cannot give is null, not NaN."""
     from gkdsl.simulate import Estimate
 
     assert isinstance(e, Estimate)
-    return {k: (v if v == v else "nan") for k, v in
+    return {k: (v if math.isfinite(v) else None) for k, v in
             (("mean", e.mean), ("low", e.low), ("high", e.high))}
 
 
 def _add_simulate(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     c = sub.add_parser("simulate", help="Monte Carlo token game with confidence intervals")
     target_arguments(c)
-    c.add_argument("--runs", type=_positive_int, default=1000, help="runs (default 1000)")
+    c.add_argument("--runs", type=_runs, default=1000, help="runs, at least 2 (default 1000)")
     c.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
-    c.add_argument("--horizon", type=_time_value, default=None,
+    c.add_argument("--horizon", type=_horizon, default=None,
                    help="simulated time per run (default 1000)")
     c.add_argument("--measure", action="append", metavar="M", help="as for analyze")
     c.add_argument("--format", choices=["text", "json"], default="text")
@@ -215,11 +235,12 @@ def _add_sweep(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     c.add_argument("--measure", action="append", metavar="M",
                    help="as for analyze (default: P(ever C) for the spec's terminal and "
                    "reward conditions)")
-    c.add_argument("--runs", type=int, default=1000,
-                   help="simulation runs per point, 0 for exact figures only (default 1000)")
+    c.add_argument("--runs", type=_runs_or_none, default=1000,
+                   help="simulation runs per point (at least 2), 0 for exact figures only "
+                   "(default 1000)")
     c.add_argument("--seed", type=int, default=1, help="simulation seed (default 1)")
-    c.add_argument("--horizon", type=_time_value, default=None,
-                   help="simulated time per run (default: until a dead marking)")
+    c.add_argument("--horizon", type=_horizon, default=None,
+                   help="simulated time per run (default 1000)")
     c.add_argument("-o", "--output", type=Path, help="write the CSV here too")
     c.add_argument("--plot", type=Path, help="write a PNG plot here (needs matplotlib)")
 

@@ -159,3 +159,22 @@ def test_no_command_says_where_help_is() -> None:
     result = run_gkdsl()
     assert result.returncode == 2
     assert "error[GK004]" in result.stderr and "`gkdsl --help`" in result.stderr
+
+
+def test_a_timeless_trap_is_reported_and_fails_the_check() -> None:
+    result = run_gkdsl("check", CHECK / "timeless.gk", "--format", "json")
+    assert result.returncode == 1
+    report = json.loads(result.stdout)
+    (trap,) = report["timeless_traps"]
+    assert trap["looping"] == ["T.start.Mv", "T.stop.Mv"]
+    assert trap["trace"] == ["T.start.Mv", "Mv.B"]
+    text = run_gkdsl("check", CHECK / "timeless.gk").stdout
+    assert "TIMELESS TRAPS: 1" in text
+    # plain P/T firing has no precedence, so no trap either
+    assert run_gkdsl("check", CHECK / "timeless.gk", "--semantics", "pt").returncode == 0
+
+
+def test_writing_onto_a_directory_is_a_positioned_error(tmp_path: Path) -> None:
+    result = run_gkdsl("check", "specs/goalkeeper.gk", "--root", "LeaveGoal", "--junit", tmp_path)
+    assert result.returncode == 2
+    assert "error[GK001]" in result.stderr and "it is a directory" in result.stderr

@@ -62,3 +62,10 @@ def test_simulate_command_json() -> None:
                       "--seed", "2", "--horizon", "100", "--format", "json",
                       "--measure", "P(ever BallInGoal)")
     assert again.stdout == result.stdout  # seeded: the same figures every time
+
+
+@pytest.mark.parametrize(("flag", "words"), [(("--runs", "1"), "at least 2 runs"),
+                                             (("--horizon", "0"), "positive time")])
+def test_simulate_refuses_what_gives_no_interval(flag: tuple[str, str], words: str) -> None:
+    result = run_gkdsl("simulate", "specs/goalkeeper.gk", *flag)
+    assert result.returncode == 2 and "error[GK004]" in result.stderr and words in result.stderr
