@@ -45,10 +45,6 @@ def describe(condition: Condition) -> str:
     return ", ".join(str(lit) for lit in condition) if condition else "always"
 
 
-def describe_until(until: Until) -> str:
-    return " or ".join(describe(c) for c in until)
-
-
 def negate(until: Until) -> list[Condition]:
     """not (C1 or C2 or ...) as conjunctions: one literal of each Ci negated, every
     combination, leaving out those that need X and not X (they never hold)."""

@@ -319,9 +319,7 @@ def _tester(layout: _Layout, tests: tuple[np.ndarray, ...], transitions: int) ->
     groups = _groups(layout, trans[bit], cols[bit], full[bit], transitions)
     rest = ~bit
     trans, cols, thr, upper = trans[rest], cols[rest], thr[rest], upper[rest]
-    counts = np.bincount(trans, minlength=transitions)
-    depth = int(counts.max(initial=0))
-    slot = np.arange(trans.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    depth, slot = _slot_layout(trans, transitions)
     word = np.zeros((depth, transitions), dtype=np.intp)
     mask = np.zeros((depth, transitions), dtype=np.uint64)
     shifted = np.zeros((depth, transitions), dtype=np.uint64)
@@ -406,9 +404,7 @@ def _overflow(
         nonzero.append((w, mask))
     rest = ~ones
     trans, cols, thr = trans[rest], cols[rest], thr[rest]
-    counts = np.bincount(trans, minlength=transitions)
-    depth = int(counts.max(initial=0))
-    slot = np.arange(trans.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    depth, slot = _slot_layout(trans, transitions)
     word = np.zeros((depth, transitions), dtype=np.intp)
     mask = np.zeros((depth, transitions), dtype=np.uint64)
     shifted = np.ones((depth, transitions), dtype=np.uint64)
@@ -428,6 +424,14 @@ class _Kernel:
     dead: np.ndarray  # (T,) bool under this layout
     pre_words: np.ndarray  # (T, words) uint64
     post_words: np.ndarray
+
+
+def _slot_layout(trans: np.ndarray, transitions: int) -> tuple[int, np.ndarray]:
+    """For entries sorted by transition: how many rows the densest transition needs,
+    and each entry's row within its transition's column."""
+    counts = np.bincount(trans, minlength=transitions)
+    slot = np.arange(trans.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    return int(counts.max(initial=0)), slot
 
 
 def _kernel(net: Net, tests: _Tests, layout: _Layout, bounds: np.ndarray | None) -> _Kernel:
