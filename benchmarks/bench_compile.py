@@ -33,8 +33,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from gkdsl.emit import Format, render  # noqa: E402
-from gkdsl.pipeline import compile_spec  # noqa: E402
+from gkdsl.compile.emit import Format, render  # noqa: E402
+from gkdsl.compile.pipeline import compile_spec  # noqa: E402
 
 BLOCK = 10  # actions per sub-task
 GROUP_EVERY = 10  # one exclusive group of three per this many actions

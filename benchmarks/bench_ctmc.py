@@ -28,10 +28,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from gkdsl import ctmc  # noqa: E402
-from gkdsl.graph import PlaceTest, Semantics  # noqa: E402
-from gkdsl.net import Arc, Kind, Net, Place, Server, Transition  # noqa: E402
-from gkdsl.statespace import build_graph  # noqa: E402
+from gkdsl.analysis.graph import PlaceTest, Semantics  # noqa: E402
+from gkdsl.analysis.quantitative import ctmc  # noqa: E402
+from gkdsl.analysis.statespace import build_graph  # noqa: E402
+from gkdsl.net.model import Arc, Kind, Net, Place, Server, Transition  # noqa: E402
 
 STATIONS = 6
 # customers giving about 10^4, 10^5 and 10^6 tangible markings with 6 stations

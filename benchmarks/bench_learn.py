@@ -23,8 +23,8 @@ from typing import TypeVar
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from gkdsl import learn  # noqa: E402
-from gkdsl.pipeline import compile_spec  # noqa: E402
+from gkdsl.analysis.learning import learn  # noqa: E402
+from gkdsl.compile.pipeline import compile_spec  # noqa: E402
 
 SPEC = Path(__file__).resolve().parents[1] / "specs" / "goalkeeper.gk"
 T = TypeVar("T")

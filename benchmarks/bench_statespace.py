@@ -43,7 +43,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from _mcc_loader import MCC_DIR, load  # noqa: E402
 
-from gkdsl.net import Net  # noqa: E402
+from gkdsl.net.model import Net  # noqa: E402
 
 NETS = ("Philosophers-PT-000010", "RobotManipulation-PT-00005")
 
@@ -105,7 +105,7 @@ def _max_rss_mb() -> float:
 
 
 def _gkdsl(name: str, repeat: int) -> Result:
-    from gkdsl import statespace
+    from gkdsl.analysis import statespace
 
     net = _net(name)
     statespace.place_bounds(net)  # warm scipy's import, outside the timing

@@ -1,5 +1,5 @@
 import sys
 
-from gkdsl.cli import main
+from gkdsl.cli.main import main
 
 sys.exit(main())

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from gkdsl.net import Arc, Kind, Net, Place, Transition
+from gkdsl.net.model import Arc, Kind, Net, Place, Transition
 
 MCC_DIR = Path(__file__).parent / "data" / "mcc"
 
@@ -57,7 +57,7 @@ def _minimal_read(path: Path) -> Net:
 def load(path: Path) -> Net:
     """The net in ``path``, read by the project's reader when it exists."""
     try:
-        from gkdsl.pnml_read import read_pnml  # type: ignore[import-not-found,unused-ignore]
+        from gkdsl.net.pnml_read import read_pnml  # type: ignore[import-not-found,unused-ignore]
     except ImportError:
         return _minimal_read(path)
     net: Net = read_pnml(path)

@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 from util import DATA, ROOT, run_gkdsl
 
-from gkdsl import ir
-from gkdsl.emit import Format, render
-from gkdsl.net import Kind, Net
-from gkdsl.pipeline import compile_spec
+from gkdsl.compile.emit import Format, render
+from gkdsl.compile.pipeline import compile_spec
+from gkdsl.language import ir
+from gkdsl.net.model import Kind, Net
 
 GOLDEN = DATA / "golden"
 GOALKEEPER = ROOT / "specs" / "goalkeeper.gk"

@@ -17,11 +17,11 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from gkdsl import ctmc
-from gkdsl.diagnostics import GkError
-from gkdsl.graph import PlaceTest, ReachabilityGraph, Semantics
-from gkdsl.net import Arc, Kind, Net, Origin, Place, Server, Transition
-from gkdsl.statespace import build_graph
+from gkdsl.analysis.graph import PlaceTest, ReachabilityGraph, Semantics
+from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.statespace import build_graph
+from gkdsl.net.model import Arc, Kind, Net, Origin, Place, Server, Transition
+from gkdsl.source.diagnostics import GkError
 
 AJMONE = json.loads((Path(__file__).parent / "data" / "ajmone_fig6_9.json").read_text())
 

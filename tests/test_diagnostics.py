@@ -34,8 +34,8 @@ from pathlib import Path
 import pytest
 from util import DATA, run_gkdsl
 
-from gkdsl import cli
-from gkdsl.diagnostics import CODES, Severity, explain
+from gkdsl.cli import main as cli
+from gkdsl.source.diagnostics import CODES, Severity, explain
 
 ERRORS = DATA / "errors"
 CASES = sorted(p for p in ERRORS.glob("*.gk") if not p.name.startswith("_"))

@@ -31,10 +31,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from util import ROOT
 
-from gkdsl.diagnostics import Diagnostic, GkError
-from gkdsl.emit import Format, render
-from gkdsl.net import Net
-from gkdsl.pipeline import compile_spec
+from gkdsl.compile.emit import Format, render
+from gkdsl.compile.pipeline import compile_spec
+from gkdsl.net.model import Net
+from gkdsl.source.diagnostics import Diagnostic, GkError
 
 CI = bool(os.environ.get("CI"))
 # GKDSL_FUZZ_EXAMPLES=5000 for a long hunt by hand; the default keeps the file fast

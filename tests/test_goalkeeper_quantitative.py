@@ -7,10 +7,10 @@ import json
 import pytest
 from util import ROOT, run_gkdsl
 
-from gkdsl.analyze import ExactModel
-from gkdsl.measures import parse_measure
-from gkdsl.pipeline import compile_spec
-from gkdsl.simulation import estimate, within_horizon
+from gkdsl.analysis.quantitative.estimate import estimate, within_horizon
+from gkdsl.analysis.quantitative.exact import ExactModel
+from gkdsl.analysis.quantitative.measures import parse_measure
+from gkdsl.compile.pipeline import compile_spec
 
 HORIZON = 300.0
 MEASURES = ["P(ever BallInGoal)", "P(ever GKHasBall, not BallInGoal)", "P(BallInGoal within 20)"]
@@ -23,7 +23,7 @@ def test_exact_figures_lie_in_the_simulated_intervals(root: str) -> None:
     model = ExactModel(net)
     measures = [parse_measure(net, m) for m in MEASURES]
     # 99.9% intervals over 3,000 seeded runs: a miss is a bug, not bad luck
-    from gkdsl.simulate import simulate
+    from gkdsl.analysis.quantitative.tokengame import simulate
 
     for m in measures:
         counterpart = within_horizon(m, HORIZON) or m

@@ -12,7 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from util import make_net
 
-from gkdsl.invariants import (
+from gkdsl.analysis import statespace
+from gkdsl.analysis.qualitative.invariants import (
     Semiflows,
     check_invariant,
     conserved,
@@ -20,8 +21,8 @@ from gkdsl.invariants import (
     p_semiflows,
     t_semiflows,
 )
-from gkdsl.net import Arc, Kind, Net, Place, Transition
-from gkdsl.pnml_read import read_pnml
+from gkdsl.net.model import Arc, Kind, Net, Place, Transition
+from gkdsl.net.pnml_read import read_pnml
 
 MCC = Path(__file__).parent / "data" / "mcc"
 if not (MCC / "expected.csv").exists():
@@ -118,7 +119,6 @@ def test_mcc_semiflows_satisfy_their_equations(path: Path) -> None:
 
 
 def test_p_semiflows_are_constant_on_the_reachable_markings() -> None:
-    statespace = pytest.importorskip("gkdsl.statespace")
     net = read_pnml(MCC / "Philosophers-PT-000005.pnml")
     graph = statespace.build_graph(net)
     flows = p_semiflows(net).flows

@@ -15,11 +15,12 @@ import numpy as np
 import pytest
 from util import DATA, ROOT, run_gkdsl
 
-from gkdsl import ctmc, learn
-from gkdsl.graph import Semantics
-from gkdsl.learn import Settings
-from gkdsl.pipeline import compile_spec, parse_pass, resolve_pass, run
-from gkdsl.statespace import build_graph
+from gkdsl.analysis.graph import Semantics
+from gkdsl.analysis.learning import learn
+from gkdsl.analysis.learning.learn import Settings
+from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.statespace import build_graph
+from gkdsl.compile.pipeline import compile_spec, parse_pass, resolve_pass, run
 
 LEARN = DATA / "learn"
 GOALKEEPER = ROOT / "specs" / "goalkeeper.gk"
@@ -368,7 +369,7 @@ def test_bad_input_is_a_diagnostic(args: list[str | Path], code: str, words: str
 
 
 def test_learn_codes_are_explained() -> None:
-    from gkdsl.diagnostics import CODES, Severity, explain
+    from gkdsl.source.diagnostics import CODES, Severity, explain
 
     for code in ("GK701", "GK702", "GK703", "GK704", "GK705", "GK706"):
         assert CODES[code].severity is Severity.ERROR and code in explain(code)

@@ -12,11 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from gkdsl.graph import Semantics
-from gkdsl.pnml_read import read_pnml
-from gkdsl.properties import summary
-
-statespace = pytest.importorskip("gkdsl.statespace")
+from gkdsl.analysis import statespace  # noqa: E402
+from gkdsl.analysis.graph import Semantics
+from gkdsl.analysis.qualitative.properties import summary
+from gkdsl.net.pnml_read import read_pnml
 
 MCC = Path(__file__).parent / "data" / "mcc"
 if not (MCC / "expected.csv").exists():

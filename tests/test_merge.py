@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import pytest
 
-from gkdsl.diagnostics import GkError
-from gkdsl.merge import merge
-from gkdsl.net import Arc, Kind, Layer, Net, Origin, Place, Server, Transition
-from gkdsl.source import Span
+from gkdsl.compile.merge import merge
+from gkdsl.net.model import Arc, Kind, Layer, Net, Origin, Place, Server, Transition
+from gkdsl.source.diagnostics import GkError
+from gkdsl.source.span import Span
 
 
 def span(line: int) -> Span:

@@ -9,9 +9,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from gkdsl.diagnostics import GkError
-from gkdsl.net import Kind, Layer, Net, Server
-from gkdsl.pnml_read import read_pnml
+from gkdsl.net.model import Kind, Layer, Net, Server
+from gkdsl.net.pnml_read import read_pnml
+from gkdsl.source.diagnostics import GkError
 
 DATA = Path(__file__).parent / "data"
 REFERENCE_MCC = Path("/work/shared/reference/mcc")

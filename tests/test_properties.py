@@ -9,10 +9,9 @@ import numpy as np
 import pytest
 from util import make_net
 
-from gkdsl.diagnostics import GkError
-from gkdsl.graph import NetProperty, PlaceTest, PropertyKind, ReachabilityGraph, Semantics
-from gkdsl.net import Net
-from gkdsl.properties import (
+from gkdsl.analysis import statespace
+from gkdsl.analysis.graph import NetProperty, PlaceTest, PropertyKind, ReachabilityGraph, Semantics
+from gkdsl.analysis.qualitative.properties import (
     bounds,
     check,
     dead_markings,
@@ -23,6 +22,8 @@ from gkdsl.properties import (
     stable_places,
     summary,
 )
+from gkdsl.net.model import Net
+from gkdsl.source.diagnostics import GkError
 
 
 def explore(net: Net) -> ReachabilityGraph:
@@ -60,7 +61,6 @@ Builder = Callable[[Net], ReachabilityGraph]
 
 
 def _engine(net: Net) -> ReachabilityGraph:
-    statespace = pytest.importorskip("gkdsl.statespace")
     graph: ReachabilityGraph = statespace.build_graph(net, Semantics.PT)
     return graph
 

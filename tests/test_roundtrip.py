@@ -7,10 +7,10 @@ from pathlib import Path
 import pytest
 from util import DATA, ROOT
 
-from gkdsl.emit import Format, render
-from gkdsl.net import Layer, Net
-from gkdsl.pipeline import compile_spec
-from gkdsl.pnml_read import read_pnml
+from gkdsl.compile.emit import Format, render
+from gkdsl.compile.pipeline import compile_spec
+from gkdsl.net.model import Layer, Net
+from gkdsl.net.pnml_read import read_pnml
 
 SPECS = [(ROOT / "specs" / "goalkeeper.gk", None), (ROOT / "specs" / "goalkeeper.gk", "LeaveGoal"),
          *((p, None) for p in sorted((DATA / "golden").glob("*.gk")))]

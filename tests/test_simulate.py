@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from test_ctmc import AJMONE, exp, gspn, imm, make_net
 
-from gkdsl import ctmc
-from gkdsl.diagnostics import GkError
-from gkdsl.graph import PlaceTest
-from gkdsl.net import Net
-from gkdsl.simulate import Estimate, Simulation, simulate
+from gkdsl.analysis.graph import PlaceTest
+from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.quantitative.tokengame import Estimate, Simulation, simulate
+from gkdsl.net.model import Net
+from gkdsl.source.diagnostics import GkError
 
 
 def robot() -> Net:

@@ -10,16 +10,16 @@ from _mcc_loader import MCC_DIR, Expected, expected, load
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from gkdsl.diagnostics import GkError
-from gkdsl.graph import ReachabilityGraph, Semantics
-from gkdsl.net import Arc, Kind, Net, Origin, Place, Transition
-from gkdsl.statespace import (
+from gkdsl.analysis.graph import ReachabilityGraph, Semantics
+from gkdsl.analysis.statespace import (
     _layout,
     build_graph,
     path_from_parents,
     place_bounds,
     shortest_path,
 )
+from gkdsl.net.model import Arc, Kind, Net, Origin, Place, Transition
+from gkdsl.source.diagnostics import GkError
 
 BENCHMARKS = {"Philosophers-PT-000010", "RobotManipulation-PT-00005"}
 SMALL = [e for e in expected() if e.model not in BENCHMARKS]

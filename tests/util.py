@@ -7,7 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from gkdsl.net import Arc, Kind, Net, Place, Transition
+from gkdsl.net.model import Arc, Kind, Net, Place, Transition
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data"

@@ -1,0 +1,1 @@
+"""Questions asked of a net: state space, qualitative verdicts, measures, learned weights."""

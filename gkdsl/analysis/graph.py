@@ -1,0 +1,79 @@
+"""The reachability graph: the data the checkers and the CTMC analysis share.
+
+Markings are rows of one dense integer array (no per-state Python objects);
+edges are three parallel arrays. State 0 is the initial marking.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import StrEnum
+
+import numpy as np
+
+from gkdsl.net.model import Net
+from gkdsl.source.span import Span
+
+
+class Semantics(StrEnum):
+    PT = "pt"  # every enabled transition may fire
+    GSPN = "gspn"  # immediate transitions first, highest priority only
+
+
+@dataclass(frozen=True)
+class ReachabilityGraph:
+    net: Net
+    semantics: Semantics
+    markings: np.ndarray  # (states, places), unsigned integers
+    src: np.ndarray  # (edges,) int64 state index
+    dst: np.ndarray  # (edges,) int64 state index
+    transition: np.ndarray  # (edges,) int32 index into net.transitions
+    vanishing: np.ndarray  # (states,) bool: an immediate transition is enabled (GSPN)
+    # The BFS tree of gkdsl.statespace.build_graph (None for graphs built elsewhere):
+    # parent state and the transition fired from it, -1 for state 0. Following it back
+    # from a state gives a shortest firing sequence (gkdsl.statespace.shortest_path).
+    parent: np.ndarray | None = None  # (states,) int64
+    parent_transition: np.ndarray | None = None  # (states,) int32
+
+    @property
+    def states(self) -> int:
+        return int(self.markings.shape[0])
+
+    @property
+    def edges(self) -> int:
+        return int(self.src.shape[0])
+
+
+@dataclass(frozen=True, slots=True)
+class PlaceTest:
+    """One literal over a marking: place holds a token (positive) or holds none."""
+
+    place: str  # place id
+    positive: bool = True
+
+
+# A conjunction of place tests; the empty conjunction always holds.
+Condition = tuple[PlaceTest, ...]
+
+
+class PropertyKind(StrEnum):
+    SAFE = "safe"
+    BOUNDED = "bounded"  # with bound k
+    LIVE = "live"  # every transition L4-live
+    QUASI_LIVE = "quasi_live"  # every transition L1-live (fires somewhere)
+    DEADLOCK_FREE = "deadlock_free"  # no dead marking except terminal ones
+    REVERSIBLE = "reversible"
+    ALWAYS = "always"
+    NEVER = "never"
+    REACHABLE = "reachable"
+
+
+@dataclass(frozen=True, slots=True)
+class NetProperty:
+    """A property to check on the reachability graph, with where it was declared."""
+
+    name: str  # as the user wrote it, e.g. "never BallInGoal"
+    kind: PropertyKind
+    bound: int | None = None
+    condition: Condition | None = None
+    span: Span | None = None

@@ -1,0 +1,1 @@
+"""Qualitative verdicts on the reachability graph: properties, invariants and the check report."""

@@ -1,0 +1,1 @@
+"""Quantitative measures: the tangible CTMC solved exactly, the token game, weight sweeps."""

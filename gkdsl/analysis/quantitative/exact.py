@@ -1,0 +1,186 @@
+"""The analyze pass: exact quantitative measures of the full GSPN.
+
+One :class:`ExactModel` per net holds the reachability graph and, built on
+demand and kept, the tangible chain and its steady state, so that many
+measures (a whole sweep point) cost one state-space exploration.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+
+from gkdsl.analysis.graph import ReachabilityGraph, Semantics
+from gkdsl.analysis.qualitative.check import describe_marking
+from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.quantitative.measures import Measure, MeasureKind
+from gkdsl.analysis.statespace import build_graph
+from gkdsl.net.model import Net
+
+STEADY_STATE_SHOWN = 10  # markings listed in the text report, most probable first
+
+
+@dataclass(frozen=True)
+class Value:
+    measure: Measure
+    value: float
+    certain: bool | None = None  # for P(ever C): decided on the graph, not by rounding
+
+
+class ExactModel:
+    """Exact measures of one net, sharing the graph, chain and steady state."""
+
+    def __init__(self, net: Net, max_states: int = 10_000_000) -> None:
+        self.net = net
+        self.graph: ReachabilityGraph = build_graph(net, Semantics.GSPN, max_states)
+
+    @cached_property
+    def chain(self) -> ctmc.TangibleChain:
+        return ctmc.tangible_chain(self.graph)
+
+    @cached_property
+    def steady(self) -> ctmc.SteadyState:
+        return ctmc.steady_state(self.chain)
+
+    @cached_property
+    def _tokens(self) -> np.ndarray:
+        return ctmc.expected_tokens(self.steady)
+
+    @cached_property
+    def _throughput(self) -> np.ndarray:
+        return ctmc.throughput(self.steady)
+
+    def value(self, m: Measure) -> Value:
+        if m.kind is MeasureKind.EVER:
+            r = ctmc.reach(self.graph, m.condition)
+            return Value(m, r.probability, r.certain)
+        if m.kind is MeasureKind.TIME_TO:
+            return Value(m, ctmc.reach(self.graph, m.condition).conditional_mean_time)
+        if m.kind is MeasureKind.STEADY:
+            return Value(m, ctmc.probability(self.steady, m.condition))
+        if m.kind is MeasureKind.AT:
+            assert m.time is not None
+            return Value(m, float(ctmc.probability_at(self.chain, m.condition, [m.time])[0]))
+        if m.kind is MeasureKind.WITHIN:
+            assert m.time is not None
+            return Value(m, float(ctmc.reach_within(self.graph, m.condition, [m.time])[0]))
+        if m.kind is MeasureKind.TOKENS:
+            assert m.node is not None
+            return Value(m, float(self._tokens[self.net.place_index[m.node]]))
+        assert m.node is not None
+        return Value(m, float(self._throughput[self.net.transition_index[m.node]]))
+
+
+@dataclass(frozen=True)
+class AnalysisReport:
+    file: str
+    net: Net
+    states: int
+    tangible: int
+    vanishing: int
+    ergodic: bool
+    bottom_components: tuple[tuple[str, float], ...]  # a marking of each, P(ending there)
+    steady_state: tuple[tuple[str, float], ...]  # marking -> probability, most probable first
+    residual: float
+    method: str
+    expected_tokens: tuple[tuple[str, float], ...]
+    throughput: tuple[tuple[str, float], ...]
+    values: tuple[Value, ...]
+    transient: tuple[tuple[float, tuple[tuple[str, float], ...]], ...] = field(default=())
+    seconds: float = 0.0
+
+
+def analyze(net: Net, file: str, measures: Sequence[Measure], times: Sequence[float] = (),
+            max_states: int = 10_000_000) -> AnalysisReport:
+    started = time.perf_counter()
+    model = ExactModel(net, max_states)
+    steady, chain, graph = model.steady, model.chain, model.graph
+    markings = graph.markings[chain.tangible]
+    order = np.argsort(-steady.distribution, kind="stable")
+    shown = [(describe_marking(net, markings[i].tolist()), float(steady.distribution[i]))
+             for i in order if steady.distribution[i] > 0]
+    bottoms = []
+    for k, p in enumerate(steady.absorption):
+        member = int(np.flatnonzero(steady.component == k)[0])
+        bottoms.append((describe_marking(net, markings[member].tolist()), float(p)))
+    values = tuple(model.value(m) for m in measures)
+    transient = _transient(model, measures, times)
+    return AnalysisReport(
+        file=file, net=net, states=graph.states, tangible=chain.size,
+        vanishing=graph.states - chain.size, ergodic=steady.ergodic,
+        bottom_components=tuple(bottoms), steady_state=tuple(shown),
+        residual=steady.residual, method=steady.method,
+        expected_tokens=tuple((p.id, float(v)) for p, v in zip(net.places, model._tokens,
+                                                                strict=True)),
+        throughput=tuple((t.id, float(v)) for t, v in zip(net.transitions, model._throughput,
+                                                           strict=True)),
+        values=values, transient=transient, seconds=time.perf_counter() - started,
+    )
+
+
+def _transient(model: ExactModel, measures: Sequence[Measure], times: Sequence[float]
+               ) -> tuple[tuple[float, tuple[tuple[str, float], ...]], ...]:
+    """P(C at t) for every condition among the measures, at each --time."""
+    conditions = {m.condition_text: m for m in measures
+                  if m.kind in (MeasureKind.EVER, MeasureKind.STEADY)}
+    out = []
+    for t in times:
+        row = tuple((text, float(ctmc.probability_at(model.chain, m.condition, [t])[0]))
+                    for text, m in conditions.items())
+        out.append((t, row))
+    return tuple(out)
+
+
+def _num(x: float) -> float | str | None:
+    """Strict JSON: an infinite mean time is "inf", an undefined figure null."""
+    if math.isfinite(x):
+        return x
+    return "inf" if x > 0 else None
+
+
+def to_json(r: AnalysisReport) -> dict[str, Any]:
+    return {
+        "target": r.file, "net": r.net.name, "states": r.states,
+        "tangible": r.tangible, "vanishing": r.vanishing, "ergodic": r.ergodic,
+        "bottom_components": [{"marking": m, "probability": p} for m, p in r.bottom_components],
+        "steady_state": dict(r.steady_state), "residual": r.residual, "solver": r.method,
+        "expected_tokens": dict(r.expected_tokens), "throughput": dict(r.throughput),
+        "conditions": {v.measure.text: _num(v.value) for v in r.values},
+        "certain": {v.measure.text: v.certain for v in r.values if v.certain is not None},
+        "transient": [{"time": t, "conditions": dict(row)} for t, row in r.transient],
+        "seconds": round(r.seconds, 6),
+    }
+
+
+def render_text(r: AnalysisReport) -> str:
+    lines = [
+        f"{r.file}: net {r.net.name}: {r.states:,} markings, {r.tangible:,} tangible, "
+        f"{r.vanishing:,} vanishing",
+        f"steady state ({r.method}, residual {r.residual:.1e}): " + (
+            "ergodic" if r.ergodic else f"{len(r.bottom_components)} bottom components"),
+    ]
+    if not r.ergodic:
+        for marking, p in r.bottom_components[:STEADY_STATE_SHOWN]:
+            lines.append(f"  ends in [{marking}] with probability {p:.6f}")
+    lines.append(f"most probable markings in the long run (of {len(r.steady_state):,}):")
+    for marking, p in r.steady_state[:STEADY_STATE_SHOWN]:
+        lines.append(f"  {p:.6f}  {marking}")
+    if r.values:
+        lines.append("measures:")
+        for v in r.values:
+            certain = "" if v.certain is None else (" (certain)" if v.certain else "")
+            lines.append(f"  {v.measure.text} = {v.value:.6g}{certain}")
+    for t, row in r.transient:
+        lines.append(f"at time {t:g}: " + ", ".join(f"P({c} at {t:g}) = {p:.6g}"
+                                                    for c, p in row))
+    busy = sorted(r.throughput, key=lambda kv: -kv[1])[:STEADY_STATE_SHOWN]
+    lines.append("highest throughputs (firings per unit time):")
+    lines += [f"  {v:.6g}  {tid}" for tid, v in busy]
+    lines.append(f"({r.seconds:.2f} s)")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,143 @@
+"""gkdsl check: prove boundedness, liveness, deadlock freedom and declared properties."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from gkdsl.analysis.graph import NetProperty, PropertyKind, Semantics
+from gkdsl.cli.common import (
+    EXIT_BAD_INPUT,
+    EXIT_FAILED,
+    EXIT_OK,
+    SubParsers,
+    add_max_states,
+    add_set_flag,
+    bound,
+    flag_condition,
+    load_net,
+)
+from gkdsl.source.diagnostics import GkError, SourceCache
+
+if TYPE_CHECKING:
+    from gkdsl.analysis.qualitative.check import CheckReport
+    from gkdsl.net.model import Net
+
+
+def register(sub: SubParsers) -> None:
+    c = sub.add_parser("check", help="prove boundedness, liveness, deadlock freedom and "
+                       "declared properties on the full net")
+    c.add_argument("targets", type=Path, nargs="+", metavar="TARGET",
+                   help="a .gk spec or a PNML file (PIPE or ISO); several are checked in turn")
+    c.add_argument("--root", help="task to build instead of the spec's root")
+    add_set_flag(c)
+    c.add_argument("--semantics", choices=[s.value for s in Semantics], default="gspn",
+                   help="gspn: immediate transitions first (default); pt: plain firing")
+    add_max_states(c)
+    c.add_argument("--format", choices=["text", "json"], default="text")
+    c.add_argument("--junit", type=Path, help="also write a JUnit XML report here")
+    c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
+    g = c.add_argument_group("properties to check besides those the spec declares")
+    g.add_argument("--safe", action="store_true")
+    g.add_argument("--bounded", type=bound, metavar="K")
+    g.add_argument("--live", action="store_true")
+    g.add_argument("--quasi-live", action="store_true")
+    g.add_argument("--deadlock-free", action="store_true")
+    g.add_argument("--reversible", action="store_true")
+    g.add_argument("--always", action="append", metavar="COND")
+    g.add_argument("--never", action="append", metavar="COND")
+    g.add_argument("--reachable", action="append", metavar="COND")
+    g.add_argument("--terminal", action="append", metavar="COND",
+                   help="dead markings satisfying COND are intended ends, not deadlocks")
+    c.set_defaults(handler=run)
+
+
+def _flag_properties(args: argparse.Namespace, net: Net) -> tuple[NetProperty, ...]:
+    props: list[NetProperty] = []
+    for flag, kind in (("safe", PropertyKind.SAFE), ("live", PropertyKind.LIVE),
+                       ("quasi_live", PropertyKind.QUASI_LIVE),
+                       ("deadlock_free", PropertyKind.DEADLOCK_FREE),
+                       ("reversible", PropertyKind.REVERSIBLE)):
+        if getattr(args, flag):
+            props.append(NetProperty(f"{kind.value} (--{flag.replace('_', '-')})", kind))
+    if args.bounded is not None:
+        props.append(NetProperty(f"bounded {args.bounded} (--bounded)", PropertyKind.BOUNDED,
+                                 bound=args.bounded))
+    for kind in (PropertyKind.ALWAYS, PropertyKind.NEVER, PropertyKind.REACHABLE):
+        for text in getattr(args, kind.value) or ():
+            props.append(NetProperty(f"{kind.value} {text} (--{kind.value})", kind,
+                                     condition=flag_condition(net, text)))
+    return tuple(props)
+
+
+class _Progress:
+    """States, edges and states/s on a terminal; silent when stderr is not one."""
+
+    def __init__(self) -> None:
+        self.started = time.perf_counter()
+        self.shown = False
+
+    def __call__(self, states: int, edges: int) -> None:
+        rate = states / max(time.perf_counter() - self.started, 1e-9)
+        print(f"\rexploring: {states:,} states, {edges:,} edges, {rate:,.0f} states/s ",
+              end="", file=sys.stderr, flush=True)
+        self.shown = True
+
+    def done(self) -> None:
+        if self.shown:
+            print("\r\033[K", end="", file=sys.stderr, flush=True)
+
+
+def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
+               ) -> CheckReport:
+    from gkdsl.analysis.qualitative import check as checking
+    from gkdsl.compile.pipeline import Unit
+
+    net, unit = load_net(target_path, args.root, sources, args.werror, args.set)
+    if isinstance(unit, Path):
+        target = checking.target_from_net(net, str(target_path))
+    else:
+        assert isinstance(unit, Unit) and unit.spec is not None
+        target = checking.target_from_spec(unit.spec, net)
+    terminals = tuple(flag_condition(net, t) for t in args.terminal or ())
+    target = replace(target, properties=target.properties + _flag_properties(args, net),
+                     terminals=target.terminals + terminals)
+    progress = _Progress() if sys.stderr.isatty() else None
+    try:
+        return checking.run_check(target, Semantics(args.semantics), args.max_states, progress)
+    finally:
+        if progress is not None:
+            progress.done()
+
+
+def run(args: argparse.Namespace, sources: SourceCache) -> int:
+    """Check every target; bad input in one is reported and the others still run."""
+    from gkdsl.analysis.qualitative import check as checking
+    from gkdsl.cli.output import write_all
+    from gkdsl.source.diagnostics import emit
+
+    reports: list[CheckReport] = []
+    bad_input = False
+    for target_path in args.targets:
+        try:
+            reports.append(_check_one(target_path, args, sources))
+        except GkError as exc:
+            if len(args.targets) == 1:
+                raise
+            emit(exc.diagnostics, sources)
+            bad_input = True
+    if args.junit is not None:
+        write_all({args.junit: checking.junit_xml(reports)})
+    if args.format == "json":
+        documents = [checking.to_json(r) for r in reports]
+        print(json.dumps(documents[0] if len(args.targets) == 1 else documents, indent=2))
+    else:
+        print("\n".join(checking.render_text(r) for r in reports), end="")
+    if bad_input:
+        return EXIT_BAD_INPUT
+    return EXIT_OK if all(r.ok for r in reports) else EXIT_FAILED

@@ -1,0 +1,257 @@
+"""What every command shares: exit codes, the argument parser that reports through
+diagnostics, carets under arguments, flag types, and loading a target as a net.
+
+Heavy stages (numpy, scipy, the compiler) are imported inside the functions that
+use them, so that registering the commands stays cheap.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import re
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import TYPE_CHECKING, NoReturn
+
+from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache
+from gkdsl.source.span import Span
+
+if TYPE_CHECKING:
+    from gkdsl.analysis.graph import Condition
+    from gkdsl.net.model import Net
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 70
+COMMAND_LINE = "<command line>"
+
+Handler = Callable[[argparse.Namespace, SourceCache], int]
+SubParsers = argparse._SubParsersAction  # type: ignore[type-arg]
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse that reports through GK004 instead of its own usage error."""
+
+    argv: list[str] = []
+
+    def error(self, message: str) -> NoReturn:
+        d = flag_diagnostic(message, self.argv)
+        help_hint = f"`{self.prog} --help` lists what it takes"
+        raise GkError(replace(d, notes=(*d.notes, help_hint)))
+
+
+def argv() -> list[str]:
+    """The arguments of this run, as main() received them."""
+    return Parser.argv
+
+
+# -- carets under arguments ---------------------------------------------------------
+def flag_diagnostic(message: str, args: Sequence[str], culprit: str | None = None,
+                    code: str = "GK004") -> Diagnostic:
+    """A diagnostic with a caret under the argument it is about, when there is one."""
+    return Diagnostic(code, message, argument_span(message, args, culprit))
+
+
+def _argument_starts(args: Sequence[str]) -> list[int]:
+    """The column of each argument on the line `gkdsl ARGS...`."""
+    return [len("gkdsl ") + sum(len(a) + 1 for a in args[:i]) + 1 for i in range(len(args))]
+
+
+def argument_span(message: str, args: Sequence[str], culprit: str | None = None
+                  ) -> Span | None:
+    """Where on the command line the culprit is: the argument given, else the one
+    the message quotes, else the part of an argument it quotes (`--format=x`), else
+    the longest argument it names. Columns are counted from the argument's place in
+    argv, so that an argument that is also a substring of another one (`-o o`,
+    `gkdsl explain k`) is found where it really is."""
+    starts = _argument_starts(args)
+    if culprit is not None:
+        index = max((i for i, a in enumerate(args) if a == culprit), default=None)
+        if index is not None:
+            return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + max(len(culprit), 1))
+        fragments = [culprit]
+    else:
+        quoted = [i for i, a in enumerate(args) if a and f"'{a}'" in message]
+        if quoted:
+            index = max(quoted, key=lambda i: len(args[i]))
+            return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + len(args[index]))
+        fragments = re.findall(r"'([^']+)'", message)
+    for fragment in fragments:
+        index = max((i for i, a in enumerate(args) if fragment in a), default=None)
+        if index is not None:
+            column = starts[index] + args[index].rfind(fragment)
+            return Span(COMMAND_LINE, 1, column, 1, column + len(fragment))
+    if culprit is None:
+        named = [i for i, a in enumerate(args) if a and a in message]
+        if named:
+            index = max(named, key=lambda i: len(args[i]))
+            return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + len(args[index]))
+    return None
+
+
+def span_of_argument(index: int) -> Span:
+    """The whole of argument ``index`` of this run."""
+    column = _argument_starts(Parser.argv)[index]
+    return Span(COMMAND_LINE, 1, column, 1, column + len(Parser.argv[index]))
+
+
+def argv_span(text: str) -> Span | None:
+    """Where ``text`` stands on the command line (its last occurrence), for carets."""
+    line = " ".join(["gkdsl", *argv()])
+    col = line.rfind(text) + 1
+    return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if text and col > 0 else None
+
+
+def cli_error(message: str, culprit: str | None = None, code: str = "GK004") -> Diagnostic:
+    return Diagnostic(code, message, argv_span(culprit) if culprit else None)
+
+
+# Codes whose unplaced diagnostics are about something named on the command line
+# (a file, --root, --set): a caret under that argument is the best place to show.
+# (GK105, a spec without a root, is about what the file lacks: no caret.)
+_ABOUT_ARGUMENTS = {"GK001", "GK101", "GK103", "GK104", "GK301"}
+
+
+def placed(d: Diagnostic, args: Sequence[str]) -> Diagnostic:
+    """``d`` with a caret under the argument it names, when it has no place of its own."""
+    if d.span is not None or d.code not in _ABOUT_ARGUMENTS:
+        return d
+    span = argument_span(d.message, args)
+    return d if span is None else replace(d, span=span)
+
+
+# -- flag types -------------------------------------------------------------------
+def positive_int(text: str) -> int:
+    try:
+        value = int(text.replace("_", ""))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text}")
+    return value
+
+
+def bound(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"a bound must be >= 0, got {text}")
+    return value
+
+
+def runs_of(text: str) -> int:
+    """--runs of a simulation: a confidence interval needs two."""
+    value = positive_int(text)
+    if value < 2:
+        raise argparse.ArgumentTypeError("a confidence interval needs at least 2 runs")
+    return value
+
+
+def time_value(text: str) -> float:
+    """A finite time, 0 or more (--time)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a time") from None
+    if not (value >= 0 and value != float("inf")):
+        raise argparse.ArgumentTypeError(f"a time must be finite and >= 0, got {text}")
+    return value
+
+
+def horizon(text: str) -> float:
+    """--horizon: a positive, finite simulated time."""
+    value = time_value(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"a horizon must be a positive time, got {text}")
+    return value
+
+
+def constant_setting(text: str) -> tuple[str, float]:
+    """NAME=VALUE for --set."""
+    name, sep, value = text.partition("=")
+    try:
+        number = float(value)
+    except ValueError:
+        number = math.nan
+    if not sep or not name.strip() or not math.isfinite(number):
+        raise argparse.ArgumentTypeError(f"'{text}' is not NAME=NUMBER")
+    return name.strip(), number
+
+
+def add_set_flag(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--set", type=constant_setting, action="append", default=[],
+                        metavar="NAME=VALUE",
+                        help="override a `const` of the spec (repeatable), e.g. --set shot=0.5")
+
+
+def add_max_states(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--max-states", type=positive_int, default=10_000_000,
+                        help="stop with exit 2 past this many markings (default 10,000,000)")
+
+
+def add_target_arguments(c: argparse.ArgumentParser) -> None:
+    """TARGET, --root, --max-states, --werror and --set, as analyze, simulate and sweep take."""
+    c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
+    c.add_argument("--root", help="task to build instead of the spec's root")
+    add_max_states(c)
+    c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
+    add_set_flag(c)
+
+
+# -- targets: a spec or a PNML file ---------------------------------------------
+def report_warnings(warnings: Sequence[Diagnostic], sources: SourceCache, werror: bool) -> bool:
+    """Print warnings; True when --werror turns them into a failed build."""
+    from gkdsl.source.diagnostics import render
+
+    for w in warnings:
+        print(render(w, sources), file=sys.stderr)
+    if werror and warnings:
+        print(f"gkdsl: {len(warnings)} warning(s) treated as errors (--werror)", file=sys.stderr)
+        return True
+    return False
+
+
+def load_net(target: Path, root: str | None, sources: SourceCache,
+             werror: bool = False, constants: Sequence[tuple[str, float]] = ()
+             ) -> tuple[Net, object]:
+    """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
+    from gkdsl.compile.pipeline import ANALYSE, compile_spec
+    from gkdsl.net.pnml_read import read_pnml
+    from gkdsl.source.diagnostics import render
+
+    if target.suffix == ".gk":
+        unit = compile_spec(target, root, sources, constants, ANALYSE)
+        for w in unit.warnings:
+            print(render(w, sources), file=sys.stderr)
+        if werror and unit.warnings:
+            raise GkError(Diagnostic("GK004", f"{len(unit.warnings)} warning(s) treated as "
+                                     "errors (--werror)"))
+        assert unit.net is not None
+        return unit.net, unit
+    if root is not None:
+        raise GkError(cli_error("--root applies to .gk specs, not to PNML files", "--root"))
+    if constants:
+        raise GkError(cli_error("--set applies to .gk specs, not to PNML files", "--set"))
+    return read_pnml(target), target
+
+
+def flag_condition(net: Net, text: str) -> Condition:
+    """'X, not Y' from a flag, over predicate names, place ids or place labels."""
+    from gkdsl.analysis.quantitative.measures import condition_of
+
+    return condition_of(net, text, argv_span(text))
+
+
+def default_measures(unit: object, net: Net) -> list[str]:
+    """For a spec: reaching each terminal and reward condition, and its mean time."""
+    from gkdsl.compile.pipeline import Unit
+    from gkdsl.language import ir
+
+    if not isinstance(unit, Unit) or unit.spec is None:
+        return []
+    conditions = [*unit.spec.terminals, *(r.condition for r in unit.spec.rewards)]
+    texts = list(dict.fromkeys(ir.describe(c) for c in conditions))
+    return [m for text in texts for m in (f"P(ever {text})", f"time(ever {text})")]

@@ -1,0 +1,86 @@
+"""gkdsl compile: a .gk spec to PNML for PIPE, ISO/IEC 15909-2 PNML and dot."""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import replace
+from pathlib import Path
+
+from gkdsl.cli.common import (
+    EXIT_BAD_INPUT,
+    EXIT_OK,
+    Parser,
+    SubParsers,
+    add_set_flag,
+    report_warnings,
+    span_of_argument,
+)
+from gkdsl.compile.emit import Format
+from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache
+
+
+def _formats(text: str) -> tuple[Format, ...]:
+    choices = ", ".join(f.value for f in Format)
+    try:
+        formats = tuple(dict.fromkeys(Format(f.strip()) for f in text.split(",") if f.strip()))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"unknown format in '{text}'; choose from {choices}"
+        ) from None
+    if not formats:  # `--format ,` would compile and write nothing, successfully
+        raise argparse.ArgumentTypeError(f"no format in '{text}'; choose from {choices}")
+    return formats
+
+
+def register(sub: SubParsers) -> None:
+    c = sub.add_parser("compile", help="compile a .gk spec to PNML (PIPE and ISO) and dot")
+    c.add_argument("spec", type=Path)
+    c.add_argument("-o", "--output", type=Path, default=Path("."), help="output directory")
+    c.add_argument("--root", help="task to build instead of the spec's root")
+    c.add_argument("--format", type=_formats, default=(Format.PIPE, Format.PNML),
+                   help="comma-separated: pipe, pnml, dot (default pipe,pnml)")
+    c.add_argument("--layers", action="store_true", help="also write each layer's net")
+    c.add_argument("--werror", action="store_true", help="treat warnings as errors")
+    add_set_flag(c)
+    c.set_defaults(handler=run)
+
+
+def _on_command_line(d: Diagnostic, args: argparse.Namespace) -> Diagnostic:
+    """An unknown --root, or a spec file that cannot be read, has no place in any
+    source file: point at the argument that named it instead."""
+    if d.span is not None:
+        return d
+    argv = Parser.argv
+    index = None
+    if d.code == "GK104" and args.root is not None:
+        index = max((i for i, a in enumerate(argv) if a in (args.root, f"--root={args.root}")),
+                    default=None)
+    elif d.code == "GK001":  # the only unplaced GK001 of a compile: the spec itself
+        index = max((i for i, a in enumerate(argv) if a and Path(a) == args.spec),
+                    default=None)
+    if index is None:
+        return d
+    return replace(d, span=span_of_argument(index))
+
+
+def run(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl.cli.output import write_all
+    from gkdsl.compile.emit import render as render_net
+    from gkdsl.compile.pipeline import compile_spec
+
+    try:
+        unit = compile_spec(args.spec, args.root, sources, args.set)
+    except GkError as exc:
+        raise GkError(*(_on_command_line(d, args) for d in exc.diagnostics)) from None
+    if report_warnings(unit.warnings, sources, args.werror):
+        return EXIT_BAD_INPUT
+    assert unit.net is not None and unit.layers is not None
+    nets = [(unit.stem, unit.net)]
+    if args.layers:
+        nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", n) for n in unit.layers.all()]
+    files = {args.output / f"{stem}{fmt.suffix}": render_net(net, fmt)
+             for stem, net in nets for fmt in args.format}
+    write_all(files)
+    for path in files:
+        print(path)
+    return EXIT_OK

@@ -1,0 +1,171 @@
+"""gkdsl learn: Q-learning of the choice weights (GKQ_learning), beside the exact optimum."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from collections.abc import Callable
+from pathlib import Path
+
+from gkdsl.cli.common import (
+    EXIT_OK,
+    SubParsers,
+    add_max_states,
+    add_set_flag,
+    argv,
+    argv_span,
+    bound,
+    cli_error,
+    flag_condition,
+    load_net,
+    positive_int,
+)
+from gkdsl.source.diagnostics import GkError, SourceCache
+
+
+def _unit_interval(low_open: bool, high_open: bool) -> Callable[[str], float]:
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+        low_ok = value > 0 if low_open else value >= 0
+        high_ok = value < 1 if high_open else value <= 1
+        if not (low_ok and high_ok):
+            lo, hi = "(" if low_open else "[", ")" if high_open else "]"
+            raise argparse.ArgumentTypeError(f"must be in {lo}0, 1{hi}, got {text}")
+        return value
+    return parse
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {text}")
+    return value
+
+
+def register(sub: SubParsers) -> None:
+    from gkdsl.analysis.learning import learn
+
+    c = sub.add_parser("learn", help="learn choice weights by Q-learning on the decision MDP "
+                       "of a task (GKQ_learning), beside the exact optimum")
+    add_set_flag(c)
+    c.add_argument("spec", type=Path, metavar="SPEC", help="a .gk spec with `reward` lines")
+    c.add_argument("--root", help="task to learn on (default: the innermost task containing "
+                   "every choice point, e.g. BallInterception for the goalkeeper)")
+    c.add_argument("--episodes", type=positive_int, default=learn.DEFAULT_EPISODES,
+                   help=f"episodes per repeat (default {learn.DEFAULT_EPISODES:,})")
+    c.add_argument("--repeats", type=positive_int, default=learn.DEFAULT_REPEATS,
+                   help=f"independent runs whose Q-tables are averaged "
+                   f"(default {learn.DEFAULT_REPEATS})")
+    c.add_argument("--gamma", type=_unit_interval(True, True), default=learn.DEFAULT_GAMMA,
+                   help=f"discount per decision, in (0, 1) (default {learn.DEFAULT_GAMMA})")
+    c.add_argument("--alpha", type=_unit_interval(True, False), default=learn.DEFAULT_ALPHA,
+                   help=f"learning rate, in (0, 1]; 1 is equation (3) verbatim "
+                   f"(default {learn.DEFAULT_ALPHA})")
+    c.add_argument("--epsilon", type=_unit_interval(False, False),
+                   default=learn.DEFAULT_EPSILON,
+                   help=f"exploration: a random option with this probability "
+                   f"(default {learn.DEFAULT_EPSILON})")
+    c.add_argument("--seed", type=bound, default=0, help="seed of every random stream "
+                   "(default 0)")
+    c.add_argument("--temperature", type=_positive_float,
+                   help="write softmax weights at this temperature instead of 1 / "
+                   f"{learn.MIN_WEIGHT:g}")
+    c.add_argument("--max-steps", type=positive_int, default=learn.DEFAULT_MAX_STEPS,
+                   help=f"decisions per episode before it is cut "
+                   f"(default {learn.DEFAULT_MAX_STEPS:,})")
+    c.add_argument("--curve-every", type=positive_int, default=learn.DEFAULT_CURVE_EVERY,
+                   help=f"episodes between learning-curve points "
+                   f"(default {learn.DEFAULT_CURVE_EVERY})")
+    c.add_argument("--runs", type=bound, default=learn.DEFAULT_RUNS,
+                   help=f"simulated episodes per policy for the Monte Carlo check; 0: none "
+                   f"(default {learn.DEFAULT_RUNS:,})")
+    c.add_argument("--min-weight", type=_unit_interval(True, True), default=learn.MIN_WEIGHT,
+                   help=f"weight written for options the policy never picks "
+                   f"(default {learn.MIN_WEIGHT:g})")
+    c.add_argument("--reward", action="append", metavar="'V when C'",
+                   help="use these rewards instead of the spec's (repeatable), e.g. "
+                   "--reward '100 when GKHasBall'")
+    c.add_argument("--goal", metavar="COND", help="the outcome whose probability is "
+                   "reported; ends episodes (default: the spec's first `terminal`)")
+    c.add_argument("-o", "--output", type=Path, metavar="OUT.gk",
+                   help="write the spec with the learned weights here")
+    c.add_argument("--format", choices=["text", "json"], default="text")
+    add_max_states(c)
+    c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
+    c.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl.analysis.learning import learn
+    from gkdsl.cli.output import write_all
+    from gkdsl.compile.pipeline import parse_pass, resolve_pass
+    from gkdsl.compile.pipeline import run as run_passes
+
+    if args.spec.suffix != ".gk":
+        raise GkError(cli_error("learn needs a .gk spec: rewards, terminal conditions and "
+                                "choice points are declared there", str(args.spec)))
+    root = args.root
+    if root is None:
+        spec = run_passes(args.spec, None, (parse_pass, resolve_pass), sources).spec
+        assert spec is not None
+        root = learn.default_root(spec)
+    net, unit = load_net(args.spec, root, sources, args.werror, args.set)
+    if args.reward:
+        unit = _with_rewards(unit, args.reward)
+    goal = None if args.goal is None else (flag_condition(net, args.goal), args.goal)
+    settings = learn.Settings(
+        episodes=args.episodes, repeats=args.repeats, gamma=args.gamma, alpha=args.alpha,
+        epsilon=args.epsilon, seed=args.seed, max_steps=args.max_steps,
+        curve_every=args.curve_every, temperature=args.temperature, runs=args.runs,
+        min_weight=args.min_weight)
+    report = learn.learn_unit(unit, settings, learn.command_line(argv()), goal,
+                              args.max_states, args.output)
+    if args.output is not None:
+        assert report.spec_text is not None
+        write_all({args.output: report.spec_text})
+    if args.format == "json":
+        print(json.dumps(learn.to_json(report), indent=2))
+    else:
+        print(learn.render_text(report), end="")
+        if args.output is not None:
+            print(f"  wrote {args.output}")
+    return EXIT_OK
+
+
+def _with_rewards(unit: object, texts: list[str]) -> object:
+    """The unit with its spec's rewards replaced by --reward 'V when C' flags."""
+    from dataclasses import replace
+
+    from gkdsl.compile.pipeline import Unit
+    from gkdsl.language import ir
+
+    assert isinstance(unit, Unit) and unit.spec is not None
+    known = {p.name for p in unit.spec.predicates}
+    rewards = []
+    for text in texts:
+        span = argv_span(text)
+        value_text, sep, cond_text = text.partition(" when ")
+        try:
+            value = float(value_text)
+        except ValueError:
+            value = math.nan
+        if not sep or not math.isfinite(value) or value == 0:
+            raise GkError(cli_error(f"--reward takes 'VALUE when CONDITION' with a nonzero "
+                                    f"number, got '{text}'", text))
+        literals = []
+        for part in (p.strip() for p in cond_text.split(",")):
+            name = part.removeprefix("not ").strip()
+            if name not in known:
+                raise GkError(cli_error(f"no predicate named '{name}'", name, "GK101"))
+            assert span is not None
+            literals.append(ir.Literal(name, not part.startswith("not "), span))
+        assert span is not None
+        rewards.append(ir.Reward(value, tuple(literals), span))
+    return replace(unit, spec=replace(unit.spec, rewards=tuple(rewards)))

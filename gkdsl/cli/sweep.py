@@ -1,0 +1,135 @@
+"""gkdsl sweep: vary the weights of one choice point, measured exactly and by simulation."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from gkdsl.cli.common import (
+    EXIT_OK,
+    SubParsers,
+    add_target_arguments,
+    argv_span,
+    cli_error,
+    default_measures,
+    horizon,
+    load_net,
+    runs_of,
+)
+from gkdsl.source.diagnostics import GkError, SourceCache
+
+if TYPE_CHECKING:
+    from gkdsl.analysis.quantitative.measures import Measure
+    from gkdsl.net.model import Net
+
+
+def _weight_range(text: str) -> tuple[float, ...]:
+    from gkdsl.analysis.quantitative.sweep import parse_range
+
+    try:
+        return parse_range(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _fixed_weight(text: str) -> tuple[str, float]:
+    name, _, value = text.partition("=")
+    try:
+        weight = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not OPTION=WEIGHT") from None
+    if not name or not 0 <= weight <= 1:
+        raise argparse.ArgumentTypeError(f"'{text}' is not OPTION=WEIGHT with 0 <= WEIGHT <= 1")
+    return name, weight
+
+
+def _runs_or_none(text: str) -> int:
+    return 0 if text.strip() == "0" else runs_of(text)
+
+
+def register(sub: SubParsers) -> None:
+    c = sub.add_parser("sweep", help="vary the weights of one choice point; measures exactly "
+                       "and by simulation, as CSV (and a PNG plot with the plot extra)")
+    add_target_arguments(c)
+    c.add_argument("--choice", required=True, help="the choice point, as named in the spec")
+    c.add_argument("--option", help="the option whose weight is swept (default: the first)")
+    c.add_argument("--weights", type=_weight_range, default="0:1:0.1",
+                   help="start:stop:step or a list (default 0:1:0.1)")
+    c.add_argument("--fix", type=_fixed_weight, action="append", metavar="OPTION=W",
+                   help="hold another option's weight fixed (e.g. Back=0)")
+    c.add_argument("--measure", action="append", metavar="M",
+                   help="as for analyze (default: P(ever C) for the spec's terminal and "
+                   "reward conditions)")
+    c.add_argument("--runs", type=_runs_or_none, default=1000,
+                   help="simulation runs per point (at least 2), 0 for exact figures only "
+                   "(default 1000)")
+    c.add_argument("--seed", type=int, default=1, help="simulation seed (default 1)")
+    c.add_argument("--horizon", type=horizon, default=None,
+                   help="simulated time per run (default 1000)")
+    c.add_argument("-o", "--output", type=Path, help="write the CSV here too")
+    c.add_argument("--plot", type=Path, help="write a PNG plot here (needs matplotlib)")
+    c.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace, sources: SourceCache) -> int:
+    from gkdsl.analysis.quantitative.estimate import within_horizon
+    from gkdsl.analysis.quantitative.exact import ExactModel
+    from gkdsl.analysis.quantitative.measures import parse_measure
+    from gkdsl.analysis.quantitative.sweep import (
+        SweepRow,
+        options_of,
+        plot_png,
+        to_csv,
+        weights_at,
+        with_choice_weights,
+    )
+    from gkdsl.cli.output import write_all
+
+    net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
+    options = options_of(net, args.choice)
+    swept = args.option or next(iter(options))
+    fixed = dict(args.fix or ())
+    for name in (swept, *fixed):
+        if name not in options:
+            raise GkError(cli_error(f"choice point {args.choice} has no option '{name}' "
+                                    f"(options: {', '.join(options)})", name, "GK101"))
+    texts = args.measure or default_measures(unit, net)[::2]
+    measures = [parse_measure(net, text, argv_span(text)) for text in texts]
+    horizon_measures = [within_horizon(m, args.horizon) for m in measures]
+    rows = []
+    for w in args.weights:
+        weights = weights_at(options, swept, w, fixed)
+        if any(v < -1e-12 for v in weights.values()):
+            raise GkError(cli_error(f"the fixed weights leave {1 - w - sum(fixed.values()):g} "
+                                    f"for the other options at {swept}={w:g}", "--fix"))
+        point = with_choice_weights(net, args.choice, weights)
+        model = ExactModel(point, args.max_states)
+        exact = tuple(model.value(m).value for m in measures)
+        simulated = _simulated(point, measures, args) if args.runs else ()
+        within = tuple(model.value(h).value if h is not None else None
+                       for h in horizon_measures) if args.runs else ()
+        rows.append(SweepRow(w, tuple(weights.items()), exact, simulated, within))
+    text = to_csv(args.choice, swept, [m.text for m in measures], rows)
+    files: dict[Path, str | bytes] = {}
+    if args.output is not None:
+        files[args.output] = text
+    if args.plot is not None:
+        png = plot_png(args.choice, swept, [m.text for m in measures], rows)
+        if png is None:
+            print("gkdsl: no plot: matplotlib is not installed (pip install 'gkdsl[plot]')",
+                  file=sys.stderr)
+        else:
+            files[args.plot] = png
+    write_all(files)
+    print(text, end="")
+    return EXIT_OK
+
+
+def _simulated(net: Net, measures: list[Measure], args: argparse.Namespace
+               ) -> tuple[tuple[float, float, float], ...]:
+    from gkdsl.analysis.quantitative.estimate import estimate
+
+    return tuple((e.mean, e.low, e.high)
+                 for e in estimate(net, measures, args.runs, args.seed, args.horizon))

@@ -1,0 +1,1 @@
+"""Spec to nets: a net per layer, merged by label, laid out and emitted (order: pipeline.py)."""

@@ -1,0 +1,111 @@
+"""The compile pipeline, its order declared once.
+
+Each pass is a plain function of the unit so far; ``COMPILE`` lists them in
+order. A unit is a frozen record that each pass extends, so any stage's
+result (the IR, the layer nets, the merged net) can be inspected by tests.
+"""
+
+from __future__ import annotations
+
+import gc
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from gkdsl.compile.layers import Layers, build_layers
+from gkdsl.compile.layout import layout
+from gkdsl.compile.merge import merge
+from gkdsl.language import ast, ir
+from gkdsl.language.parse import parse
+from gkdsl.language.resolve import resolve
+from gkdsl.net.model import Net
+from gkdsl.source.diagnostics import Diagnostic, SourceCache
+
+
+@dataclass(frozen=True)
+class Unit:
+    path: Path
+    root: str | None  # None: the spec's own `root`
+    sources: SourceCache
+    modules: tuple[ast.Module, ...] = ()
+    spec: ir.Spec | None = None
+    warnings: tuple[Diagnostic, ...] = ()
+    layers: Layers | None = None
+    net: Net | None = None
+    constants: tuple[tuple[str, float], ...] = ()  # --set overrides of `const`s
+
+    @property
+    def stem(self) -> str:
+        """Output file stem: the spec's file name, plus the root when overridden."""
+        base = self.path.name.removesuffix(".gk")
+        return base if self.root is None else f"{base}.{self.root}"
+
+
+def parse_pass(u: Unit) -> Unit:
+    return replace(u, modules=parse(u.path, u.sources))
+
+
+def resolve_pass(u: Unit) -> Unit:
+    spec, warnings = resolve(u.modules, u.constants, root_given=u.root is not None)
+    return replace(u, spec=spec, warnings=warnings)
+
+
+def layers_pass(u: Unit) -> Unit:
+    assert u.spec is not None
+    return replace(u, layers=build_layers(u.spec, u.root))
+
+
+def merge_pass(u: Unit) -> Unit:
+    assert u.spec is not None and u.layers is not None
+    return replace(u, net=merge(u.layers.all(), _net_name(u.spec, u.layers.root)))
+
+
+def layout_pass(u: Unit) -> Unit:
+    assert u.net is not None and u.layers is not None
+    laid = Layers(u.layers.root, *(layout(n) for n in u.layers.all()))
+    return replace(u, net=layout(u.net), layers=laid)
+
+
+def _net_name(spec: ir.Spec, root: str) -> str:
+    return f"{spec.name}.{root}"
+
+
+Pass = Callable[[Unit], Unit]
+
+COMPILE: tuple[Pass, ...] = (parse_pass, resolve_pass, layers_pass, merge_pass, layout_pass)
+# The analysers need the full net but not its drawing: no layout.
+ANALYSE: tuple[Pass, ...] = COMPILE[:-1]
+
+
+def run(path: str | Path, root: str | None = None, passes: tuple[Pass, ...] = COMPILE,
+        sources: SourceCache | None = None,
+        constants: Sequence[tuple[str, float]] = ()) -> Unit:
+    unit = Unit(Path(path), root, sources if sources is not None else SourceCache(),
+                constants=tuple(constants))
+    with _no_cyclic_gc():
+        for step in passes:
+            unit = step(unit)
+    return unit
+
+
+@contextmanager
+def _no_cyclic_gc() -> Iterator[None]:
+    """The passes build many small objects and free them by reference counting;
+    the cyclic collector's full sweeps over the growing heap would make a large
+    spec's compile time grow faster than its size (measured: 10,000 actions)."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def compile_spec(path: str | Path, root: str | None = None,
+                 sources: SourceCache | None = None,
+                 constants: Sequence[tuple[str, float]] = (),
+                 passes: tuple[Pass, ...] = COMPILE) -> Unit:
+    """Parse, resolve, build layers, merge and lay out; raises GkError."""
+    return run(path, root, passes, sources, constants)

@@ -1,0 +1,1 @@
+"""The .gk language: grammar, parse tree to positioned AST, name resolution to the IR."""

@@ -1,0 +1,1 @@
+"""The bottom floor: spans (where things are in the files gkdsl reads) and diagnostics."""
