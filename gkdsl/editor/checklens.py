@@ -61,8 +61,9 @@ def lenses(analysis: Analysis, file: str, running: bool) -> list[lsp.CodeLens]:
     spans = [c.span for c in analysis.spec.checks] if analysis.spec is not None else []
     first = next((s for s in spans if s.file == file), None)
     where = to_range(first) if first is not None else to_range(None)
-    command = lsp.Command("gkdsl: checking... (cancel)", CANCEL_COMMAND, [uri]) if running \
-        else lsp.Command("\u25b6 check this spec", CHECK_COMMAND, [uri])
+    command = lsp.Command("gkdsl: checking... (cancel)", CANCEL_COMMAND,
+                          arguments=[uri]) if running \
+        else lsp.Command("\u25b6 check this spec", CHECK_COMMAND, arguments=[uri])
     return [lsp.CodeLens(where, command)]
 
 

@@ -262,21 +262,20 @@ def _next_positions(events: list[_Event], end: int) -> list[int]:
 def _render(lines: list[_Line | None]) -> str:
     """Trailing comments of consecutive lines start in one column."""
     widths: dict[int, int] = {}
-    run: list[int] = []
-    for i, line in enumerate([*lines, None]):
+    run: list[_Line] = []
+    for line in [*lines, None]:
         if line is not None and line.comment and line.code:
-            run.append(i)
+            run.append(line)
             continue
-        width = max((lines[j].indent + len(lines[j].code) for j in run  # type: ignore[union-attr]
-                     ), default=0)
-        widths.update((j, width) for j in run)
+        width = max((r.indent + len(r.code) for r in run), default=0)
+        widths.update((id(r), width) for r in run)
         run = []
     out = []
-    for i, line in enumerate(lines):
+    for line in lines:
         if line is None:
             out.append("")
         elif line.comment:
-            pad = widths[i] - line.indent - len(line.code) + 2
+            pad = widths[id(line)] - line.indent - len(line.code) + 2
             out.append(" " * line.indent + line.code + " " * pad + line.comment)
         else:
             out.append(" " * line.indent + line.code)
@@ -294,3 +293,11 @@ def format_text(text: str, file: str = "<text>") -> str:
     layout.node(tree)
     printer = _Printer(text, comments)
     return printer.print(layout.out)
+
+
+def comments(text: str) -> list[str]:
+    """The comments of ``text``, in order, as the lexer sees them (not inside strings)."""
+    with _lock:
+        _comments.clear()
+        _cst_parser().parse(text)
+        return [str(c).rstrip() for c in _comments]
