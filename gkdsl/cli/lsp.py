@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from gkdsl.cli.common import EXIT_OK, SubParsers
-from gkdsl.source.diagnostics import GkError, SourceCache, error
+from gkdsl.source.diagnostics import SourceCache, error
 
 
 def register(sub: SubParsers) -> None:
@@ -22,7 +22,7 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     except ImportError as exc:
         if exc.name is None or exc.name.split(".")[0] not in {"pygls", "lsprotocol"}:
             raise
-        raise GkError(*error("GK004", f"gkdsl lsp needs {exc.name}: install it with "
-                             "pip install 'gkdsl[lsp]'").diagnostics) from None
+        raise error("GK004", f"gkdsl lsp needs {exc.name}: install it with "
+                    "pip install 'gkdsl[lsp]'") from None
     serve()
     return EXIT_OK
