@@ -83,6 +83,47 @@ server = GkServer()
 @server.feature(lsp.INITIALIZE)
 def initialize(ls: GkServer, params: lsp.InitializeParams) -> None:
     ls.settings(params.initialization_options)
+    warm_up(ls)  # before the answer: once initialized, the server answers at full speed
+
+
+def _samples() -> dict[str, tuple[dict[str, Any], object]]:
+    """For each request an editor sends while typing: its params, a typical answer."""
+    where = {"textDocument": {"uri": "file:///warm-up.gk"},
+             "position": {"line": 0, "character": 0}}
+    zero = lsp.Range(lsp.Position(0, 0), lsp.Position(0, 1))
+    place = lsp.Location("file:///warm-up.gk", zero)
+    return {
+        lsp.TEXT_DOCUMENT_HOVER: (where, lsp.Hover(lsp.MarkupContent(
+            lsp.MarkupKind.Markdown, "x"), zero)),
+        lsp.TEXT_DOCUMENT_COMPLETION: (where, lsp.CompletionList(False, [lsp.CompletionItem(
+            "x", kind=lsp.CompletionItemKind.Keyword, detail="x")])),
+        lsp.TEXT_DOCUMENT_DEFINITION: (where, place),
+        lsp.TEXT_DOCUMENT_REFERENCES: ({**where, "context": {"includeDeclaration": True}},
+                                       [place]),
+        lsp.TEXT_DOCUMENT_DOCUMENT_SYMBOL: ({"textDocument": where["textDocument"]}, [
+            lsp.DocumentSymbol("x", lsp.SymbolKind.Module, zero, zero, "x", children=[])]),
+        lsp.TEXT_DOCUMENT_CODE_LENS: ({"textDocument": where["textDocument"]}, [
+            lsp.CodeLens(zero, lsp.Command("x", "x", arguments=["x"]))]),
+    }
+
+
+def warm_up(ls: GkServer) -> None:
+    """cattrs builds each message type's (un)structuring code on its first use, some
+    100 ms for a hover: build them now, so that the first answers are as quick as the rest."""
+    from gkdsl.compile import layers  # noqa: F401 (imported for the first analysis)
+    from gkdsl.language.parse import parse_text
+
+    parse_text("", "<warm-up>")  # builds the LALR tables
+    protocol = ls.protocol
+    for method, (params, result) in _samples().items():
+        protocol.structure_message({"jsonrpc": "2.0", "id": 0, "method": method,
+                                    "params": params})
+        answer = protocol.get_result_type(method)
+        if answer is not None:
+            protocol._serialize_message(answer(id=0, result=result))
+    protocol._serialize_message(lsp.PublishDiagnosticsNotification(
+        lsp.PublishDiagnosticsParams("file:///warm-up.gk", [lsp.Diagnostic(
+            lsp.Range(lsp.Position(0, 0), lsp.Position(0, 1)), "x", code="GK000")])))
 
 
 @server.feature(lsp.WORKSPACE_DID_CHANGE_CONFIGURATION)

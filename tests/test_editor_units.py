@@ -1,0 +1,71 @@
+"""The language server's parts without the wire: the workspace's caching of imports,
+the check lens's cancellation, and the symbol table on broken specs."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import threading
+from pathlib import Path
+
+import pytest
+from util import ROOT
+
+pytest.importorskip("lsprotocol")
+
+from gkdsl.editor import checklens  # noqa: E402
+from gkdsl.editor.workspace import Workspace  # noqa: E402
+from gkdsl.language.parse import parse_text  # noqa: E402
+from gkdsl.language.symbols import symbol_table  # noqa: E402
+
+
+@pytest.fixture
+def specs(tmp_path: Path) -> Path:
+    for name in ("goalkeeper.gk", "field.gk"):
+        shutil.copy(ROOT / "specs" / name, tmp_path / name)
+    return tmp_path
+
+
+def test_an_import_is_read_again_only_when_it_changes_on_disk(specs: Path) -> None:
+    gk, field = (specs / "goalkeeper.gk").resolve(), (specs / "field.gk").resolve()
+    w = Workspace()
+    w.open(gk, gk.read_text(encoding="utf-8"))
+    first = w.analyse(gk)
+    assert w.analyse(gk) is first  # nothing changed: the same analysis
+    w.open(gk, gk.read_text(encoding="utf-8") + "\n")
+    assert w.analyse(gk) is not first
+    assert (w.reads[field], w.parses[field], w.parses[gk]) == (1, 1, 2)
+    field.write_text(field.read_text(encoding="utf-8") + "predicate Extra\n", encoding="utf-8")
+    stat = field.stat()
+    os.utime(field, ns=(stat.st_atime_ns, stat.st_mtime_ns + 1_000_000_000))
+    again = w.analyse(gk)
+    assert (w.reads[field], w.parses[field]) == (2, 2)
+    assert again.symbols.lookup("Extra") is not None
+
+
+def test_a_cancelled_check_stops(specs: Path) -> None:
+    gk = (specs / "goalkeeper.gk").resolve()
+    analysis = Workspace().analyse(gk)
+    cancel = threading.Event()
+    cancel.set()
+    with pytest.raises(checklens.Cancelled):
+        checklens.run(analysis, 1_000_000, cancel)
+    outcome = checklens.run(analysis, 1_000_000, threading.Event())
+    assert (outcome.failures, outcome.problems, outcome.holding) == ((), (), 5)
+    assert outcome.states > 1000
+
+
+def test_the_symbol_table_knows_declarations_and_uses() -> None:
+    module = parse_text("predicate A, B\nconst k = 2\naction Go { running A effects B rate k }\n"
+                        "task T { choose C { X weight k: do Go Y weight 1: do T2 } }\n"
+                        "root T\n", "s.gk")
+    table = symbol_table([module])
+    assert [(s.name, s.kind) for s in table.symbols] == [
+        ("A", "predicate"), ("B", "predicate"), ("k", "constant"), ("Go", "action"),
+        ("T", "task"), ("C", "choice point")]
+    assert [(r.name, r.use, r.span.line, r.span.column) for r in table.references] == [
+        ("A", "predicate", 3, 21), ("B", "predicate", 3, 31), ("k", "value", 3, 38),
+        ("k", "value", 4, 30), ("Go", "run", 4, 36), ("T2", "run", 4, 54), ("T", "root", 5, 6)]
+    assert table.lookup("T2") is None and table.lookup("C") is None  # local to its task
+    found = table.at("s.gk", 4, 38)  # the cursor just after `Go`
+    assert found is not None and found.name == "Go"
