@@ -11,3 +11,9 @@
   language: python
   files: \.gk$
   require_serial: true
+- id: gkdsl-fmt
+  name: gkdsl fmt
+  description: Fail when a changed .gk spec is not in the canonical layout (`gkdsl fmt FILE` fixes it).
+  entry: gkdsl fmt --check
+  language: python
+  files: \.gk$
