@@ -69,3 +69,17 @@ def test_the_symbol_table_knows_declarations_and_uses() -> None:
     assert table.lookup("T2") is None and table.lookup("C") is None  # local to its task
     found = table.at("s.gk", 4, 38)  # the cursor just after `Go`
     assert found is not None and found.name == "Go"
+
+
+def test_lsp_without_its_extra_is_a_gk004(monkeypatch: pytest.MonkeyPatch,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    import sys
+
+    from gkdsl.cli import main as cli
+
+    monkeypatch.setitem(sys.modules, "pygls", None)  # as if it were not installed
+    monkeypatch.delitem(sys.modules, "gkdsl.editor.server", raising=False)
+    assert cli.main(["lsp"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("gkdsl: error[GK004]: gkdsl lsp needs pygls")
+    assert "pip install 'gkdsl[lsp]'" in err and "Traceback" not in err

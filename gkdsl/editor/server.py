@@ -165,6 +165,9 @@ def did_close(ls: GkServer, params: lsp.DidCloseTextDocumentParams) -> None:
     ls.specs.close(path)
     ls.checks.pop(path, None)
     ls.text_document_publish_diagnostics(lsp.PublishDiagnosticsParams(path_to_uri(path), []))
+    for other in list(ls.specs.documents):  # importers now see the file as it is on disk
+        if any(f.path.resolve() == path for f in ls.specs.analyse(other).files):
+            ls.publish(other)
 
 
 @server.feature(lsp.TEXT_DOCUMENT_HOVER)

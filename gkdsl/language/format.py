@@ -28,8 +28,9 @@ from gkdsl.language.parse import parse_text
 
 INDENT = 4
 _NO_SPACE_BEFORE = frozenset({",", ":"})
-_BODIES = frozenset({"event_decl", "action_decl"})
-_STEP_BLOCKS = frozenset({"task_decl", "choose_step", "branch_step", "repeat_step"})
+# `head {` then one child per line: steps, alternatives, arms, clauses
+_BRACED = frozenset({"task_decl", "choose_step", "branch_step", "repeat_step", "event_decl",
+                     "action_decl"})
 
 _comments: list[Token] = []
 _lock = threading.Lock()  # the lexer callback fills one shared list
@@ -74,16 +75,9 @@ class _Layout:
 
     def __init__(self) -> None:
         self.out: list[_Event] = []
-        self.last: _Tok | None = None
 
     def tok(self, t: Token) -> None:
-        self.last = _Tok(str(t), t.start_pos or 0, t.line or 1)
-        self.out.append(self.last)
-
-    def synthetic(self, text: str) -> None:
-        """A token the source did not have (a trailing comma): nothing comes before it."""
-        assert self.last is not None
-        self.out.append(_Tok(text, self.last.pos, self.last.line))
+        self.out.append(_Tok(str(t), t.start_pos or 0, t.line or 1))
 
     def node(self, n: Tree[Token] | Token) -> None:
         if isinstance(n, Token):
@@ -92,7 +86,7 @@ class _Layout:
         handler = getattr(self, f"_{n.data}", None)
         if handler is not None:
             handler(n.children)
-        elif n.data in _STEP_BLOCKS:
+        elif n.data in _BRACED:
             self._braced_lines(n.children)
         else:
             for c in n.children:
@@ -117,11 +111,6 @@ class _Layout:
         self.out.append(DEDENT)
         for c in children[closing:]:
             self.node(c)
-
-    def _event_decl(self, children: list[Tree[Token] | Token]) -> None:
-        self._braced_lines(children)
-
-    _action_decl = _event_decl
 
     def _block(self, children: list[Tree[Token] | Token]) -> None:
         if children and children[0] == "{":
