@@ -83,3 +83,43 @@ def test_lsp_without_its_extra_is_a_gk004(monkeypatch: pytest.MonkeyPatch,
     err = capsys.readouterr().err
     assert err.startswith("gkdsl: error[GK004]: gkdsl lsp needs pygls")
     assert "pip install 'gkdsl[lsp]'" in err and "Traceback" not in err
+
+
+# -- any text, any place: the features answer, never raise ------------------------------
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+from test_fuzz import MUTATED, SEEDS, mutations  # noqa: E402
+
+from gkdsl.editor import completion, diagnostics, hover, navigation, outline  # noqa: E402
+
+
+@MUTATED
+@given(seed=st.sampled_from(sorted(SEEDS)), changes=st.lists(mutations, min_size=1, max_size=3),
+       spots=st.lists(st.tuples(st.integers(0, 200), st.integers(0, 90)), min_size=1,
+                      max_size=4))
+def test_every_feature_answers_on_mutated_specs(
+        seed: str, changes: list, spots: list[tuple[int, int]],
+        tmp_path_factory: pytest.TempPathFactory) -> None:
+    work = tmp_path_factory.mktemp("mutated")
+    (work / "field.gk").write_text(SEEDS["field.gk"], encoding="utf-8")
+    text = SEEDS[seed]
+    for change in changes:
+        text = change.apply(text)
+    path = (work / "m.gk").resolve()
+    w = Workspace()
+    w.open(path, text)
+    analysis = w.last_good(path)
+    for d in diagnostics.for_file(analysis, path):
+        assert d.range.start.line >= 0 and d.code
+    file = str(path)
+    outline.outline(analysis, file)
+    for line, column in spots:
+        hover.hover_text(analysis, file, line + 1, column + 1, {})
+        navigation.definition(analysis, file, line + 1, column + 1)
+        navigation.references(analysis, file, line + 1, column + 1, True)
+        navigation.prepare_rename(analysis, file, line + 1, column + 1)
+        try:
+            navigation.rename(analysis, file, line + 1, column + 1, "Renamed_1")
+        except navigation.RenameRefused:
+            pass
+        completion.complete(analysis, text, line + 1, column + 1)
