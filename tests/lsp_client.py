@@ -120,7 +120,8 @@ class LspClient:
     def initialize(self, root: Path, options: Any = None) -> Any:
         result = self.request("initialize", {
             "processId": os.getpid(), "rootUri": root.resolve().as_uri(),
-            "capabilities": {"textDocument": {"hover": {"contentFormat": ["markdown"]}}},
+            "capabilities": {"textDocument": {"hover": {"contentFormat": ["markdown"]}},
+                             "workspace": {"codeLens": {"refreshSupport": True}}},
             "initializationOptions": options})
         self.notify("initialized", {})
         return result

@@ -3,17 +3,28 @@ the check lens's cancellation, and the symbol table on broken specs."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import threading
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from test_fuzz import MUTATED, SEEDS, Mutation, mutations
 from util import ROOT
 
 pytest.importorskip("lsprotocol")
 
-from gkdsl.editor import checklens  # noqa: E402
+from gkdsl.editor import (  # noqa: E402
+    checklens,
+    completion,
+    diagnostics,
+    hover,
+    navigation,
+    outline,
+)
 from gkdsl.editor.workspace import Workspace  # noqa: E402
 from gkdsl.language.parse import parse_text  # noqa: E402
 from gkdsl.language.symbols import symbol_table  # noqa: E402
@@ -86,11 +97,6 @@ def test_lsp_without_its_extra_is_a_gk004(monkeypatch: pytest.MonkeyPatch,
 
 
 # -- any text, any place: the features answer, never raise ------------------------------
-from hypothesis import given  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-from test_fuzz import MUTATED, SEEDS, mutations  # noqa: E402
-
-from gkdsl.editor import completion, diagnostics, hover, navigation, outline  # noqa: E402
 
 
 @MUTATED
@@ -98,7 +104,7 @@ from gkdsl.editor import completion, diagnostics, hover, navigation, outline  # 
        spots=st.lists(st.tuples(st.integers(0, 200), st.integers(0, 90)), min_size=1,
                       max_size=4))
 def test_every_feature_answers_on_mutated_specs(
-        seed: str, changes: list, spots: list[tuple[int, int]],
+        seed: str, changes: list[Mutation], spots: list[tuple[int, int]],
         tmp_path_factory: pytest.TempPathFactory) -> None:
     work = tmp_path_factory.mktemp("mutated")
     (work / "field.gk").write_text(SEEDS["field.gk"], encoding="utf-8")
@@ -118,8 +124,6 @@ def test_every_feature_answers_on_mutated_specs(
         navigation.definition(analysis, file, line + 1, column + 1)
         navigation.references(analysis, file, line + 1, column + 1, True)
         navigation.prepare_rename(analysis, file, line + 1, column + 1)
-        try:
+        with contextlib.suppress(navigation.RenameRefused):
             navigation.rename(analysis, file, line + 1, column + 1, "Renamed_1")
-        except navigation.RenameRefused:
-            pass
         completion.complete(analysis, text, line + 1, column + 1)

@@ -316,6 +316,7 @@ def test_the_check_lens_reports_a_failing_property_with_its_trace(
     started = client.request("workspace/executeCommand", {
         "command": "gkdsl.check", "arguments": [uri]})
     assert started == {"started": True}
+    client.wait_for("workspace/codeLens/refresh")  # the lens now offers to cancel
     (d,) = client.diagnostics(uri, lambda ds: bool(ds), timeout=120)
     assert d["source"] == "gkdsl check" and d["severity"] == 1
     assert d["range"] == lsp_range(185, 0, 185, 21)
@@ -327,6 +328,9 @@ def test_the_check_lens_reports_a_failing_property_with_its_trace(
     assert steps[8]["message"] == "9. LeaveGoal starts CloseTheShotAngle"
     summary = client.wait_for("window/showMessage")
     assert summary["message"].endswith("5 hold; 1 FAIL")
+    client.wait_for("workspace/codeLens/refresh")  # and again offers to run
+    (lens,) = client.request("textDocument/codeLens", {"textDocument": {"uri": uri}})
+    assert lens["command"]["title"] == "\u25b6 check this spec"
     # an edit makes the finding stale: it goes
     client.change(uri, text + "\n", 2)
     assert client.diagnostics(uri) == []

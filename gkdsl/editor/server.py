@@ -60,6 +60,13 @@ class GkServer(LanguageServer):
         self.text_document_publish_diagnostics(
             lsp.PublishDiagnosticsParams(path_to_uri(path), found))
 
+    def refresh_lenses(self) -> None:
+        """Ask the editor to fetch the lenses again (their title says whether a check runs)."""
+        workspace = self.client_capabilities.workspace
+        lens = workspace.code_lens if workspace is not None else None
+        if lens is not None and lens.refresh_support:
+            self.workspace_code_lens_refresh(None)
+
     def publish_affected(self, changed: Path) -> None:
         """The changed document, and every open document that imports it."""
         self.publish(changed)
@@ -253,6 +260,7 @@ async def check_command(ls: GkServer, *args: Any) -> dict[str, Any]:
     cancel = threading.Event()
     ls.running[path] = cancel
     asyncio.get_running_loop().create_task(_check(ls, path, cancel))
+    ls.refresh_lenses()
     return {"started": True}
 
 
@@ -268,6 +276,7 @@ async def _check(ls: GkServer, path: Path, cancel: threading.Event) -> None:
         return
     finally:
         ls.running.pop(path, None)
+        ls.refresh_lenses()
     ls.checks[path] = checklens.to_diagnostics(outcome, path)
     ls.publish(path)
     ls.window_show_message(lsp.ShowMessageParams(lsp.MessageType.Info,
