@@ -73,11 +73,12 @@ def test_the_symbol_table_knows_declarations_and_uses() -> None:
     table = symbol_table([module])
     assert [(s.name, s.kind) for s in table.symbols] == [
         ("A", "predicate"), ("B", "predicate"), ("k", "constant"), ("Go", "action"),
-        ("T", "task"), ("C", "choice point")]
+        ("T", "task"), ("C", "choice point"), ("X", "alternative"), ("Y", "alternative")]
     assert [(r.name, r.use, r.span.line, r.span.column) for r in table.references] == [
         ("A", "predicate", 3, 21), ("B", "predicate", 3, 31), ("k", "value", 3, 38),
         ("k", "value", 4, 30), ("Go", "run", 4, 36), ("T2", "run", 4, 54), ("T", "root", 5, 6)]
     assert table.lookup("T2") is None and table.lookup("C") is None  # local to its task
+    assert table.lookup("X") is None
     found = table.at("s.gk", 4, 38)  # the cursor just after `Go`
     assert found is not None and found.name == "Go"
 

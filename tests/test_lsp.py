@@ -152,6 +152,11 @@ def test_hover_says_what_a_name_is_and_how_it_is_declared(
     task = hover(client, uri, text, "LeaveGoal\n")
     assert task.startswith("**task** `LeaveGoal`\n\n```gk\ntask LeaveGoal {\n    repeat {\n")
     assert task.endswith("    } until GKHasBall\n}\n```\n\n_declared in goalkeeper.gk:92_")
+    assert hover(client, uri, text, "Back weight") == (
+        "**alternative** `Back`\n\n- alternative of choice point `LeaveOrStay`, weight 0.1\n\n"
+        "```gk\nBack weight 0.1: {\n    do Go2HomePosition\n"
+        "    do DefendOnGoalLine until not BallInPenaltyArea\n"
+        "}\n```\n\n_declared in goalkeeper.gk:119_")
     assert hover(client, uri, text, "save_off_line }") == (
         "**constant** `save_off_line`\n\n- value: 0.9\n\n_declared in goalkeeper.gk:47_")
 
@@ -179,6 +184,9 @@ def test_definition_goes_to_the_declaration_across_imports(
     found = client.request("textDocument/definition", doc(uri, at(text, "GKHasBall", 3)))
     assert found == {"uri": (specs / "field.gk").resolve().as_uri(),
                      "range": lsp_range(21, 10, 21, 19)}
+    found = client.request("textDocument/definition", doc(uri, at(text, '"field.gk"', 0, 3)))
+    assert found == {"uri": (specs / "field.gk").resolve().as_uri(),
+                     "range": lsp_range(0, 0, 0, 1)}
 
 
 def test_references_list_every_use_across_imports(client: LspClient, specs: Path) -> None:
@@ -254,6 +262,9 @@ def test_document_symbols_are_the_outline(client: LspClient, specs: Path) -> Non
         ("DistributeBall2Teammates", "task", []), ("GKDefend", "task", []),
         ("GKTask", "task", [])]
     leave = symbols[17]
+    (choice,) = leave["children"]
+    assert [(a["name"], a["detail"]) for a in choice["children"]] == [
+        ("T1", "alternative"), ("T2", "alternative")]
     assert leave["range"] == lsp_range(91, 0, 101, 1)  # the whole task
     assert leave["selectionRange"] == lsp_range(91, 5, 91, 14)  # its name
 

@@ -53,8 +53,10 @@ def _source(analysis: Analysis, span: Span) -> str:
         return ""
     lines[-1] = lines[-1][:span.end_column - 1] if len(lines) > 1 else \
         lines[0][span.column - 1:span.end_column - 1]
-    if len(lines) > 1:
+    if len(lines) > 1:  # as if the declaration started its line: dedent the rest alike
         lines[0] = lines[0][span.column - 1:]
+        indent = span.column - 1
+        lines[1:] = [x[indent:] if x[:indent].isspace() else x.lstrip() for x in lines[1:]]
     return "\n".join(lines)
 
 
@@ -112,10 +114,14 @@ def describe(analysis: Analysis, symbol: Symbol, constants: dict[str, float]) ->
         facts = _constant(analysis, decl, constants)
     elif isinstance(decl, ast.Exclusive):
         facts = [f"exactly one of: {', '.join(m.text for m in decl.members)}"]
+    elif isinstance(decl, ast.Option):
+        facts = [f"alternative of choice point `{symbol.within}`, weight "
+                 f"{_value(analysis, decl.weight, constants)}"]
+        code = _source(analysis, decl.span)
     elif isinstance(decl, ast.Task | ast.Choose):
         code = _source(analysis, decl.span)
-        if symbol.task is not None:
-            facts = [f"in task `{symbol.task}`"]
+        if symbol.within is not None:
+            facts = [f"in task `{symbol.within}`"]
     body = "\n".join([head, "", *(f"- {f}" for f in facts)]) if facts else head
     if code:
         body += f"\n\n```gk\n{code}\n```"

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 from lsprotocol import types as lsp
 
 from gkdsl.editor.convert import path_to_uri, to_location, to_range
 from gkdsl.editor.workspace import Analysis
-from gkdsl.language.symbols import Reference, Symbol
+from gkdsl.language import ast
+from gkdsl.language.symbols import LOCAL, Reference, Symbol
 from gkdsl.source.span import Span
 
 RENAMABLE = frozenset({"predicate", "action", "task", "event", "constant"})
@@ -35,12 +37,32 @@ def _target(analysis: Analysis, file: str, line: int, column: int) -> Symbol | N
 
 def definition(analysis: Analysis, file: str, line: int, column: int) -> lsp.Location | None:
     symbol = _target(analysis, file, line, column)
-    return None if symbol is None else to_location(symbol.span)
+    if symbol is not None:
+        return to_location(symbol.span)
+    target = imported_file(analysis, file, line, column)
+    if target is None:
+        return None
+    return lsp.Location(path_to_uri(target), to_range(Span.point(str(target), 1, 1, 0)))
+
+
+def imported_file(analysis: Analysis, file: str, line: int, column: int) -> Path | None:
+    """The file an `import` under the cursor names."""
+    for module in analysis.modules:
+        if module.file != file:
+            continue
+        for item in module.items:
+            if isinstance(item, ast.Import) and _on(item.span, line, column):
+                return Path(file).parent / item.path
+    return None
+
+
+def _on(span: Span, line: int, column: int) -> bool:
+    return (span.line, span.column) <= (line, column) <= (span.end_line, span.end_column)
 
 
 def _spans(analysis: Analysis, symbol: Symbol, declaration: bool) -> list[Span]:
     spans = [symbol.span] if declaration else []
-    if symbol.kind != "choice point":  # a choice point's name is used nowhere else
+    if symbol.kind not in LOCAL:  # a choice point's or alternative's name is used nowhere else
         spans += [r.span for r in analysis.symbols.references_to(symbol.name)]
     return spans
 

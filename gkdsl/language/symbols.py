@@ -3,8 +3,9 @@
 Built from the syntax trees alone, so that it exists even when resolve finds
 errors (an editor needs go-to-definition most while the spec is broken). The
 names are those of resolve's one namespace (predicates, events, actions, tasks,
-constants, exclusive groups) plus the choice points of tasks, which are local
-to their task but shown in outlines.
+constants, exclusive groups) plus the choice points of tasks and their
+alternatives, which are local (to their task, to their choice point) but shown
+in outlines and hovers.
 """
 
 from __future__ import annotations
@@ -23,13 +24,14 @@ VALUE_USE = "value"  # a rate, a weight, a constant's value: a constant
 ROOT_USE = "root"  # `root NAME`: a task
 
 Declaration = (ast.PredicateDecl | ast.Event | ast.Action | ast.Task | ast.Const
-               | ast.Exclusive | ast.Choose)
+               | ast.Exclusive | ast.Choose | ast.Option)
 
 KIND_OF = {
     ast.PredicateDecl: "predicate", ast.Event: "event", ast.Action: "action",
     ast.Task: "task", ast.Const: "constant", ast.Exclusive: "exclusive group",
-    ast.Choose: "choice point",
+    ast.Choose: "choice point", ast.Option: "alternative",
 }
+LOCAL = frozenset({"choice point", "alternative"})  # not in the shared namespace
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,7 +40,7 @@ class Symbol:
     kind: str  # KIND_OF's words
     span: Span  # the name where it is declared
     decl: Declaration
-    task: str | None = None  # for a choice point: the task it is in
+    within: str | None = None  # a choice point's task, an alternative's choice point
 
 
 @dataclass(frozen=True, slots=True)
@@ -62,7 +64,7 @@ class SymbolTable:
     def _by_name(self) -> dict[str, Symbol]:
         first: dict[str, Symbol] = {}
         for s in self.symbols:
-            if s.kind != "choice point":
+            if s.kind not in LOCAL:
                 first.setdefault(s.name, s)
         return first
 
@@ -106,6 +108,9 @@ def _declared(item: ast.Item) -> Iterator[Symbol]:
             if isinstance(step, ast.Choose):
                 yield Symbol(step.name.text, "choice point", step.name.span, step,
                              item.name.text)
+                for option in step.options:
+                    yield Symbol(option.name.text, "alternative", option.name.span, option,
+                                 step.name.text)
 
 
 def walk_steps(steps: Iterable[ast.Step]) -> Iterator[ast.Step]:
