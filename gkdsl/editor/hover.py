@@ -56,7 +56,7 @@ def _source(analysis: Analysis, span: Span) -> str:
     if len(lines) > 1:  # as if the declaration started its line: dedent the rest alike
         lines[0] = lines[0][span.column - 1:]
         indent = span.column - 1
-        lines[1:] = [x[indent:] if x[:indent].isspace() else x.lstrip() for x in lines[1:]]
+        lines[1:] = [x[indent:] if not x[:indent].strip() else x.lstrip() for x in lines[1:]]
     return "\n".join(lines)
 
 
