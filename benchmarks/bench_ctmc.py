@@ -29,7 +29,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from gkdsl.analysis.graph import PlaceTest, Semantics  # noqa: E402
-from gkdsl.analysis.quantitative import ctmc  # noqa: E402
+from gkdsl.analysis.quantitative.ctmc.chain import TangibleChain, tangible_chain  # noqa: E402
+from gkdsl.analysis.quantitative.ctmc.longrun import probability, throughput  # noqa: E402
+from gkdsl.analysis.quantitative.ctmc.steady import steady_state  # noqa: E402
 from gkdsl.analysis.statespace import build_graph  # noqa: E402
 from gkdsl.net.model import Arc, Kind, Net, Place, Server, Transition  # noqa: E402
 
@@ -63,7 +65,7 @@ def tangible_count(customers: int, stations: int = STATIONS) -> int:
 # -- storm ---------------------------------------------------------------------
 
 
-def storm_ctmc(chain: ctmc.TangibleChain) -> tuple[np.ndarray, float, float]:
+def storm_ctmc(chain: TangibleChain) -> tuple[np.ndarray, float, float]:
     """Storm's steady-state distribution of the same tangible CTMC, with the
     seconds spent handing the matrix over and the seconds Storm spent solving."""
     import stormpy
@@ -145,12 +147,12 @@ def run(exponent: int, with_storm: bool) -> dict[str, Any]:
     t0 = time.perf_counter()
     graph = build_graph(net, Semantics.GSPN)
     t1 = time.perf_counter()
-    chain = ctmc.tangible_chain(graph)
+    chain = tangible_chain(graph)
     t2 = time.perf_counter()
-    steady = ctmc.steady_state(chain)
+    steady = steady_state(chain)
     t3 = time.perf_counter()
-    busy = ctmc.probability(steady, (PlaceTest("q1"),))
-    thr = ctmc.throughput(steady)
+    busy = probability(steady, (PlaceTest("q1"),))
+    thr = throughput(steady)
     out: dict[str, Any] = {
         "customers": customers,
         "states": graph.states,

@@ -18,7 +18,18 @@ import pytest
 import scipy.linalg
 
 from gkdsl.analysis.graph import PlaceTest, ReachabilityGraph, Semantics
-from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.quantitative.ctmc import vanishing
+from gkdsl.analysis.quantitative.ctmc.chain import TangibleChain, tangible_chain
+from gkdsl.analysis.quantitative.ctmc.longrun import (
+    expected_tokens,
+    mean_recurrence_time,
+    probability,
+    throughput,
+    visit_rates,
+)
+from gkdsl.analysis.quantitative.ctmc.reach import reach, reach_within
+from gkdsl.analysis.quantitative.ctmc.steady import SteadyState, steady_state
+from gkdsl.analysis.quantitative.ctmc.transient import probability_at, transient
 from gkdsl.analysis.statespace import build_graph
 from gkdsl.net.model import Arc, Kind, Net, Origin, Place, Server, Transition
 from gkdsl.source.diagnostics import GkError
@@ -72,16 +83,16 @@ def state_of(graph: ReachabilityGraph, marking: Sequence[int]) -> int:
 
 
 @pytest.fixture(scope="module")
-def ajmone() -> ctmc.SteadyState:
+def ajmone() -> SteadyState:
     net = make_net("ajmone", AJMONE["initial"], AJMONE["transitions"])
     assert [p.id for p in net.places] == AJMONE["places"]
-    return ctmc.steady_state(ctmc.tangible_chain(gspn(net)))
+    return steady_state(tangible_chain(gspn(net)))
 
 
 # -- the published example ------------------------------------------------------
 
 
-def test_ajmone_state_space(ajmone: ctmc.SteadyState) -> None:
+def test_ajmone_state_space(ajmone: SteadyState) -> None:
     answers = AJMONE["answers"]
     chain = ajmone.chain
     assert chain.graph.states == answers["markings"]
@@ -91,8 +102,8 @@ def test_ajmone_state_space(ajmone: ctmc.SteadyState) -> None:
     assert ajmone.residual < 1e-12
 
 
-def test_ajmone_expected_tokens(ajmone: ctmc.SteadyState) -> None:
-    tokens = ctmc.expected_tokens(ajmone)
+def test_ajmone_expected_tokens(ajmone: SteadyState) -> None:
+    tokens = expected_tokens(ajmone)
     net = ajmone.chain.graph.net
     for place, value in AJMONE["answers"]["expected_tokens"].items():
         assert round(tokens[net.place_index[place]], 5) == value, place
@@ -101,8 +112,8 @@ def test_ajmone_expected_tokens(ajmone: ctmc.SteadyState) -> None:
     assert tokens[branch].sum() == pytest.approx(2.0)
 
 
-def test_ajmone_throughputs(ajmone: ctmc.SteadyState) -> None:
-    thr = ctmc.throughput(ajmone)
+def test_ajmone_throughputs(ajmone: SteadyState) -> None:
+    thr = throughput(ajmone)
     net = ajmone.chain.graph.net
     for transition, value in AJMONE["answers"]["throughput"].items():
         assert round(thr[net.transition_index[transition]], 5) == value, transition
@@ -114,9 +125,9 @@ def test_ajmone_throughputs(ajmone: ctmc.SteadyState) -> None:
     assert thr[at["tKO"]] == pytest.approx(thr[at["Tcheck"]])
 
 
-def test_ajmone_embedded_and_tangible_distributions(ajmone: ctmc.SteadyState) -> None:
+def test_ajmone_embedded_and_tangible_distributions(ajmone: SteadyState) -> None:
     graph = ajmone.chain.graph
-    visits = ctmc.visit_rates(ajmone)
+    visits = visit_rates(ajmone)
     psi = visits / visits.sum()
     for row in AJMONE["answers"]["embedded_stationary"]:
         s = state_of(graph, row["marking"])
@@ -124,30 +135,30 @@ def test_ajmone_embedded_and_tangible_distributions(ajmone: ctmc.SteadyState) ->
         assert round(ajmone.distribution[ajmone.chain.index[s]], 5) == row["eta"]
 
 
-def test_ajmone_cycle_time_and_misprinted_probability(ajmone: ctmc.SteadyState) -> None:
+def test_ajmone_cycle_time_and_misprinted_probability(ajmone: SteadyState) -> None:
     answers = AJMONE["answers"]
     m0 = state_of(ajmone.chain.graph, [2, 0, 0, 0, 0, 0, 0, 0, 0])
-    assert round(ctmc.mean_recurrence_time(ajmone, m0), 5) == answers["mean_cycle_time_M0"]
-    neither = ctmc.probability(ajmone, (PlaceTest("p5", False), PlaceTest("p6", False)))
+    assert round(mean_recurrence_time(ajmone, m0), 5) == answers["mean_cycle_time_M0"]
+    neither = probability(ajmone, (PlaceTest("p5", False), PlaceTest("p6", False)))
     assert round(1 - neither, 5) == answers["p5_or_p6_marked"]
 
 
-def test_ajmone_infinite_server_doubles_the_rate(ajmone: ctmc.SteadyState) -> None:
+def test_ajmone_infinite_server_doubles_the_rate(ajmone: SteadyState) -> None:
     chain = ajmone.chain
     m0 = chain.index[state_of(chain.graph, [2, 0, 0, 0, 0, 0, 0, 0, 0])]
     assert -chain.generator[m0, m0] == pytest.approx(2 * 0.2)
 
 
-def test_pt_graph_gives_the_same_chain(ajmone: ctmc.SteadyState) -> None:
+def test_pt_graph_gives_the_same_chain(ajmone: SteadyState) -> None:
     """A PT graph has more edges (and markings) than GSPN semantics allow; the
     chain keeps only the GSPN firings and the markings they reach."""
-    pt = ctmc.steady_state(ctmc.tangible_chain(build_graph(ajmone.chain.graph.net, Semantics.PT)))
+    pt = steady_state(tangible_chain(build_graph(ajmone.chain.graph.net, Semantics.PT)))
     assert pt.chain.size == ajmone.chain.size
-    np.testing.assert_allclose(ctmc.expected_tokens(pt), ctmc.expected_tokens(ajmone), atol=1e-12)
-    np.testing.assert_allclose(ctmc.throughput(pt), ctmc.throughput(ajmone), atol=1e-12)
+    np.testing.assert_allclose(expected_tokens(pt), expected_tokens(ajmone), atol=1e-12)
+    np.testing.assert_allclose(throughput(pt), throughput(ajmone), atol=1e-12)
 
 
-def assert_matches_dense(chain: ctmc.TangibleChain) -> None:
+def assert_matches_dense(chain: TangibleChain) -> None:
     """Q = R_TT + R_TV (I - P_VV)^-1 P_VT, here solved densely from the edges."""
     graph = chain.graph
     weights = np.zeros((graph.states, graph.states))
@@ -161,7 +172,7 @@ def assert_matches_dense(chain: ctmc.TangibleChain) -> None:
     np.testing.assert_allclose(chain.generator.toarray(), dense, atol=1e-12)
 
 
-def test_elimination_matches_dense_embedded_chain(ajmone: ctmc.SteadyState) -> None:
+def test_elimination_matches_dense_embedded_chain(ajmone: SteadyState) -> None:
     assert_matches_dense(ajmone.chain)
 
 
@@ -184,9 +195,9 @@ def test_vanishing_loop_is_solved_not_enumerated() -> None:
             exp("yback", 2.0, ["y"], ["idle"]),
         ],
     )
-    steady = ctmc.steady_state(ctmc.tangible_chain(gspn(net)))
+    steady = steady_state(tangible_chain(gspn(net)))
     at = net.transition_index
-    thr = ctmc.throughput(steady)
+    thr = throughput(steady)
     assert thr[at["xback"]] / thr[at["go"]] == pytest.approx(4 / 7)
     assert thr[at["ab"]] == pytest.approx(thr[at["ba"]] + thr[at["by"]])
     # visits to a: each arrival plus each return from b; P(return) per visit = 1/2 * 1/4
@@ -207,17 +218,17 @@ def looped_ring(customers: int, loop: int) -> Net:
     return make_net("looped", {"q0": customers}, transitions)
 
 
-@pytest.mark.parametrize("loop", [3, ctmc.SMALL_LOOP + 4])
+@pytest.mark.parametrize("loop", [3, vanishing.SMALL_LOOP + 4])
 def test_loops_of_vanishing_markings_match_dense(loop: int) -> None:
     """Many small loops (one per marking of the queues, solved as one batch), or
     large ones (one sparse LU each)."""
-    chain = ctmc.tangible_chain(gspn(looped_ring(4, loop)))
+    chain = tangible_chain(gspn(looped_ring(4, loop)))
     assert chain.vanishing.size > 3 * loop
     assert_matches_dense(chain)
 
 
 def test_small_and_large_loops_on_one_level() -> None:
-    size = ctmc.SMALL_LOOP + 2
+    size = vanishing.SMALL_LOOP + 2
     transitions = [
         exp("T0", 1.0, ["q0"], ["fork"]),
         exp("T1", 2.0, ["q1"], ["q0"]),
@@ -228,13 +239,13 @@ def test_small_and_large_loops_on_one_level() -> None:
         for j in range(n):
             transitions.append(imm(f"{name}n{j}", 3.0, [f"{name}{j}"], [f"{name}{(j + 1) % n}"]))
             transitions.append(imm(f"{name}x{j}", 1.0 + j, [f"{name}{j}"], ["q1"]))
-    chain = ctmc.tangible_chain(gspn(make_net("mixed", {"q0": 3}, transitions)))
+    chain = tangible_chain(gspn(make_net("mixed", {"q0": 3}, transitions)))
     assert_matches_dense(chain)
 
 
 def test_small_loops_in_chunks(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(ctmc, "LOOP_CHUNK", 10)
-    assert_matches_dense(ctmc.tangible_chain(gspn(looped_ring(4, 3))))
+    monkeypatch.setattr(vanishing, "LOOP_CHUNK", 10)
+    assert_matches_dense(tangible_chain(gspn(looped_ring(4, 3))))
 
 
 def test_timeless_trap_names_its_transitions() -> None:
@@ -248,7 +259,7 @@ def test_timeless_trap_names_its_transitions() -> None:
         ],
     )
     with pytest.raises(GkError) as caught:
-        ctmc.tangible_chain(gspn(net))
+        tangible_chain(gspn(net))
     diagnostic = caught.value.diagnostics[0]
     assert diagnostic.code == "GK504"
     assert "'flip' (ball seen)" in diagnostic.message
@@ -258,7 +269,7 @@ def test_timeless_trap_names_its_transitions() -> None:
 def test_immediate_self_loop_with_no_exit_is_a_trap() -> None:
     net = make_net("spin", {"p": 1}, [imm("spin", 1.0, ["p"], ["p"])])
     with pytest.raises(GkError, match="spin") as caught:
-        ctmc.tangible_chain(gspn(net))
+        tangible_chain(gspn(net))
     assert caught.value.diagnostics[0].code == "GK504"
 
 
@@ -275,7 +286,7 @@ def test_trap_that_can_be_avoided_is_still_refused() -> None:
         ],
     )
     with pytest.raises(GkError) as caught:
-        ctmc.tangible_chain(gspn(net))
+        tangible_chain(gspn(net))
     assert caught.value.diagnostics[0].code == "GK504"
     assert "'loop'" in caught.value.diagnostics[0].message
 
@@ -290,8 +301,8 @@ def test_immediate_self_loop_with_an_exit_is_not_a_trap() -> None:
             imm("done", 1.0, ["busy"], ["idle"]),
         ],
     )
-    steady = ctmc.steady_state(ctmc.tangible_chain(gspn(net)))
-    thr = ctmc.throughput(steady)
+    steady = steady_state(tangible_chain(gspn(net)))
+    thr = throughput(steady)
     at = net.transition_index
     assert thr[at["done"]] == pytest.approx(1.0)
     assert thr[at["again"]] == pytest.approx(9.0)  # ten visits per arrival, nine repeats
@@ -310,8 +321,8 @@ def test_priority_decides_before_weight() -> None:
         ],
     )
     for semantics in (Semantics.GSPN, Semantics.PT):
-        steady = ctmc.steady_state(ctmc.tangible_chain(build_graph(net, semantics)))
-        thr = ctmc.throughput(steady)
+        steady = steady_state(tangible_chain(build_graph(net, semantics)))
+        thr = throughput(steady)
         assert thr[net.transition_index["low"]] == 0.0
         assert thr[net.transition_index["high"]] == pytest.approx(0.5)
 
@@ -328,8 +339,8 @@ def two_ends() -> Net:
 
 
 def test_two_absorbing_states() -> None:
-    chain = ctmc.tangible_chain(gspn(two_ends()))
-    steady = ctmc.steady_state(chain)
+    chain = tangible_chain(gspn(two_ends()))
+    steady = steady_state(chain)
     assert not steady.ergodic
     a = chain.index[state_of(chain.graph, [1, 0, 0])]  # places A, B, start
     b = chain.index[state_of(chain.graph, [0, 1, 0])]
@@ -337,7 +348,7 @@ def test_two_absorbing_states() -> None:
     assert steady.absorption[steady.component[b]] == pytest.approx(0.75)
     assert steady.distribution[a] == pytest.approx(0.25)
     assert steady.component[chain.index[0]] == -1  # transient
-    assert ctmc.throughput(steady).sum() == 0.0
+    assert throughput(steady).sum() == 0.0
 
 
 def test_vanishing_start_into_two_recurrent_classes() -> None:
@@ -354,12 +365,12 @@ def test_vanishing_start_into_two_recurrent_classes() -> None:
             exp("r21", 5.0, ["r2"], ["r1"]),
         ],
     )
-    chain = ctmc.tangible_chain(gspn(net))
+    chain = tangible_chain(gspn(net))
     assert chain.initial.sum() == pytest.approx(1.0)
-    steady = ctmc.steady_state(chain)
+    steady = steady_state(chain)
     assert sorted(steady.absorption) == pytest.approx([0.25, 0.75])
-    assert ctmc.probability(steady, (PlaceTest("l1"),)) == pytest.approx(0.25 * 2 / 3)
-    assert ctmc.probability(steady, (PlaceTest("r2"),)) == pytest.approx(0.75 / 2)
+    assert probability(steady, (PlaceTest("l1"),)) == pytest.approx(0.25 * 2 / 3)
+    assert probability(steady, (PlaceTest("r2"),)) == pytest.approx(0.75 / 2)
     assert steady.residual < 1e-14
 
 
@@ -367,33 +378,33 @@ def test_vanishing_start_into_two_recurrent_classes() -> None:
 
 
 def test_transient_starts_at_the_initial_distribution_and_converges(
-    ajmone: ctmc.SteadyState,
+    ajmone: SteadyState,
 ) -> None:
     chain = ajmone.chain
-    at = ctmc.transient(chain, [0.0, 2.0, 400.0])
+    at = transient(chain, [0.0, 2.0, 400.0])
     np.testing.assert_array_equal(at[0], chain.initial)
     np.testing.assert_allclose(at[2], ajmone.distribution, atol=1e-9)
     dense = chain.initial @ scipy.linalg.expm(chain.generator.toarray() * 2.0)
     np.testing.assert_allclose(at[1], dense, atol=1e-12)
 
 
-def test_transient_times_in_any_order(ajmone: ctmc.SteadyState) -> None:
+def test_transient_times_in_any_order(ajmone: SteadyState) -> None:
     chain = ajmone.chain
-    forward = ctmc.transient(chain, [1.0, 3.0])
-    backward = ctmc.transient(chain, [3.0, 1.0])
+    forward = transient(chain, [1.0, 3.0])
+    backward = transient(chain, [3.0, 1.0])
     np.testing.assert_allclose(forward, backward[::-1], atol=1e-13)
 
 
 def test_probability_at_closed_form() -> None:
-    chain = ctmc.tangible_chain(gspn(two_ends()))
+    chain = tangible_chain(gspn(two_ends()))
     times = [0.0, 0.1, 1.0]
-    got = ctmc.probability_at(chain, (PlaceTest("A"),), times)
+    got = probability_at(chain, (PlaceTest("A"),), times)
     np.testing.assert_allclose(got, [0.25 * (1 - math.exp(-4 * t)) for t in times], atol=1e-12)
 
 
-def test_negative_time_is_refused(ajmone: ctmc.SteadyState) -> None:
+def test_negative_time_is_refused(ajmone: SteadyState) -> None:
     with pytest.raises(GkError) as caught:
-        ctmc.transient(ajmone.chain, [-1.0])
+        transient(ajmone.chain, [-1.0])
     assert caught.value.diagnostics[0].code == "GK004"
 
 
@@ -401,7 +412,7 @@ def test_negative_time_is_refused(ajmone: ctmc.SteadyState) -> None:
 
 
 def test_reach_uncertain() -> None:
-    r = ctmc.reach(gspn(two_ends()), (PlaceTest("A"),))
+    r = reach(gspn(two_ends()), (PlaceTest("A"),))
     assert r.probability == pytest.approx(0.25)
     assert not r.certain
     assert r.mean_time == math.inf
@@ -410,16 +421,16 @@ def test_reach_uncertain() -> None:
 
 def test_reach_never() -> None:
     net = make_net("never", {"a": 1}, [exp("t", 1.0, ["a"], ["b"])])
-    r = ctmc.reach(gspn(net), (PlaceTest("a"), PlaceTest("b")))
+    r = reach(gspn(net), (PlaceTest("a"), PlaceTest("b")))
     assert r.probability == 0.0 and not r.certain and math.isnan(r.conditional_mean_time)
 
 
-def test_reach_a_condition_true_only_in_vanishing_markings(ajmone: ctmc.SteadyState) -> None:
+def test_reach_a_condition_true_only_in_vanishing_markings(ajmone: SteadyState) -> None:
     """p7 is marked only in vanishing markings: steady-state probability 0, but it
     is reached, after Tndata (Exp(0.4)) then both Tpar (E max(Exp 2, Exp 1) = 7/6)."""
     graph = ajmone.chain.graph
-    assert ctmc.probability(ajmone, (PlaceTest("p7"),)) == 0.0
-    r = ctmc.reach(graph, (PlaceTest("p7"),))
+    assert probability(ajmone, (PlaceTest("p7"),)) == 0.0
+    r = reach(graph, (PlaceTest("p7"),))
     assert r.certain and r.probability == pytest.approx(1.0)
     assert r.mean_time == pytest.approx(2.5 + 7 / 6)
 
@@ -427,12 +438,12 @@ def test_reach_a_condition_true_only_in_vanishing_markings(ajmone: ctmc.SteadySt
 def test_reach_within_closed_form() -> None:
     graph = gspn(two_ends())
     times = [0.0, 0.5, 5.0]
-    got = ctmc.reach_within(graph, (PlaceTest("B"),), times)
+    got = reach_within(graph, (PlaceTest("B"),), times)
     np.testing.assert_allclose(got, [0.75 * (1 - math.exp(-4 * t)) for t in times], atol=1e-12)
 
 
 def test_reach_holds_at_start() -> None:
-    r = ctmc.reach(gspn(two_ends()), (PlaceTest("start"),))
+    r = reach(gspn(two_ends()), (PlaceTest("start"),))
     assert (r.probability, r.certain, r.mean_time) == (1.0, True, 0.0)
 
 
@@ -447,7 +458,7 @@ def test_reach_through_a_vanishing_start() -> None:
             imm("lgo", 1.0, ["l"], ["done"]),
         ],
     )
-    r = ctmc.reach(gspn(net), (PlaceTest("l"),))
+    r = reach(gspn(net), (PlaceTest("l"),))
     assert r.probability == pytest.approx(0.5) and not r.certain
     assert r.conditional_mean_time == 0.0
 
@@ -464,10 +475,10 @@ def ring(customers: int, stations: int = 4) -> Net:
 
 
 def test_iterative_solver_agrees_with_direct() -> None:
-    chain = ctmc.tangible_chain(gspn(ring(20)))  # C(23, 3) = 1771 markings
+    chain = tangible_chain(gspn(ring(20)))  # C(23, 3) = 1771 markings
     assert chain.size == 1771
-    direct = ctmc.steady_state(chain, method="direct")
-    iterative = ctmc.steady_state(chain, method="iterative")
+    direct = steady_state(chain, method="direct")
+    iterative = steady_state(chain, method="iterative")
     assert "GMRES" in iterative.method and "LU" in direct.method
     np.testing.assert_allclose(iterative.distribution, direct.distribution, atol=1e-13)
     assert iterative.residual < 1e-12
@@ -476,8 +487,8 @@ def test_iterative_solver_agrees_with_direct() -> None:
 def test_iterative_reach_agrees_with_direct() -> None:
     graph = gspn(ring(12))
     cond = (PlaceTest("q0", False), PlaceTest("q1", False))
-    direct = ctmc.reach(graph, cond, method="direct")
-    iterative = ctmc.reach(graph, cond, method="iterative")
+    direct = reach(graph, cond, method="direct")
+    iterative = reach(graph, cond, method="iterative")
     assert direct.certain and iterative.certain
     assert iterative.mean_time == pytest.approx(direct.mean_time, rel=1e-10)
 
@@ -485,18 +496,18 @@ def test_iterative_reach_agrees_with_direct() -> None:
 def test_bad_rate_is_a_diagnostic() -> None:
     net = make_net("zero", {"a": 1}, [exp("t", 0.0, ["a"], ["b"])])
     with pytest.raises(GkError) as caught:
-        ctmc.tangible_chain(gspn(net))
+        tangible_chain(gspn(net))
     assert caught.value.diagnostics[0].code == "GK301"
 
 
-def test_unknown_place_in_condition_is_a_diagnostic(ajmone: ctmc.SteadyState) -> None:
+def test_unknown_place_in_condition_is_a_diagnostic(ajmone: SteadyState) -> None:
     with pytest.raises(GkError) as caught:
-        ctmc.probability(ajmone, (PlaceTest("nowhere"),))
+        probability(ajmone, (PlaceTest("nowhere"),))
     assert caught.value.diagnostics[0].code == "GK101"
 
 
 def test_dead_initial_marking() -> None:
     net = make_net("dead", {"a": 1}, [exp("t", 1.0, ["b"], ["a"])])
-    steady = ctmc.steady_state(ctmc.tangible_chain(gspn(net)))
+    steady = steady_state(tangible_chain(gspn(net)))
     assert steady.distribution.tolist() == [1.0]
-    assert ctmc.expected_tokens(steady).tolist() == [1.0, 0.0]
+    assert expected_tokens(steady).tolist() == [1.0, 0.0]

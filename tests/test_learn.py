@@ -18,7 +18,7 @@ from util import DATA, ROOT, run_gkdsl
 from gkdsl.analysis.graph import Semantics
 from gkdsl.analysis.learning import learn
 from gkdsl.analysis.learning.learn import Settings
-from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.quantitative.ctmc.reach import reach
 from gkdsl.analysis.statespace import build_graph
 from gkdsl.compile.pipeline import compile_spec, parse_pass, resolve_pass, run
 
@@ -131,7 +131,7 @@ def test_spec_weights_are_the_spec_net() -> None:
         mdp, goal = learn.unit_mdp(unit)
         p = learn.evaluate(mdp, mdp.spec_policy, 0.8).p_goal
         assert unit.net is not None
-        assert ctmc.reach(build_graph(unit.net, Semantics.GSPN), goal).probability == \
+        assert reach(build_graph(unit.net, Semantics.GSPN), goal).probability == \
             pytest.approx(p, abs=1e-12)
 
 
@@ -226,7 +226,7 @@ def test_written_spec_compiles_with_the_learned_weights(tmp_path: Path) -> None:
     report = _report(LEARN / "windy.gk", Settings(episodes=2000, repeats=2, seed=5, runs=0))
     net = compile_spec(out).net
     assert net is not None
-    written = ctmc.reach(build_graph(net, Semantics.GSPN), learn.unit_mdp(compile_spec(out))[1])
+    written = reach(build_graph(net, Semantics.GSPN), learn.unit_mdp(compile_spec(out))[1])
     assert written.probability == pytest.approx(report.rows["written"].p_goal_ctmc, abs=1e-12)
     assert written.probability == pytest.approx(0.5, abs=1e-5)  # Fist everywhere, nearly
 

@@ -11,7 +11,10 @@ import pytest
 from test_ctmc import AJMONE, exp, gspn, imm, make_net
 
 from gkdsl.analysis.graph import PlaceTest
-from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.quantitative.ctmc.chain import tangible_chain
+from gkdsl.analysis.quantitative.ctmc.longrun import expected_tokens, probability, throughput
+from gkdsl.analysis.quantitative.ctmc.reach import reach_within
+from gkdsl.analysis.quantitative.ctmc.steady import steady_state
 from gkdsl.analysis.quantitative.tokengame import Estimate, Simulation, simulate
 from gkdsl.net.model import Net
 from gkdsl.source.diagnostics import GkError
@@ -39,11 +42,11 @@ def assert_inside(exact: np.ndarray, estimates: tuple[Estimate, ...]) -> None:
 
 
 def check_steady(net: Net, sim: Simulation, condition: tuple[PlaceTest, ...]) -> None:
-    steady = ctmc.steady_state(ctmc.tangible_chain(gspn(net)))
-    assert_inside(ctmc.expected_tokens(steady), sim.tokens)
-    assert_inside(ctmc.throughput(steady), sim.throughput)
+    steady = steady_state(tangible_chain(gspn(net)))
+    assert_inside(expected_tokens(steady), sim.tokens)
+    assert_inside(throughput(steady), sim.throughput)
     assert sim.probability is not None
-    assert ctmc.probability(steady, condition) in sim.probability
+    assert probability(steady, condition) in sim.probability
 
 
 def test_ajmone_long_run_figures() -> None:
@@ -52,7 +55,7 @@ def test_ajmone_long_run_figures() -> None:
     sim = simulate(net, runs=200, horizon=1000.0, warmup=50.0, seed=1, condition=cond,
                    confidence=0.99)  # fmt: skip
     check_steady(net, sim, cond)
-    tokens = ctmc.expected_tokens(ctmc.steady_state(ctmc.tangible_chain(gspn(net))))
+    tokens = expected_tokens(steady_state(tangible_chain(gspn(net))))
     assert tokens[0] == pytest.approx(AJMONE["answers"]["expected_tokens"]["p1"], abs=1e-5)
 
 
@@ -64,7 +67,7 @@ def test_ajmone_reach_within_horizon() -> None:
     for place, horizon in (("p8", 20.0), ("p7", 3.0)):
         cond = (PlaceTest(place),)
         sim = simulate(net, runs=4000, horizon=horizon, seed=2, condition=cond, confidence=0.99)
-        exact = float(ctmc.reach_within(graph, cond, [horizon])[0])
+        exact = float(reach_within(graph, cond, [horizon])[0])
         assert sim.reach is not None and exact in sim.reach, (place, exact, sim.reach)
         assert exact > 0.01
 
@@ -77,7 +80,7 @@ def test_small_net_with_inhibitor_and_infinite_server() -> None:
     check_steady(net, sim, cond)
     reach = (PlaceTest("fork"),)  # vanishing only
     short = simulate(net, runs=3000, horizon=1.0, seed=4, condition=reach, confidence=0.99)
-    exact = float(ctmc.reach_within(gspn(net), reach, [1.0])[0])
+    exact = float(reach_within(gspn(net), reach, [1.0])[0])
     assert short.reach is not None and exact in short.reach
 
 

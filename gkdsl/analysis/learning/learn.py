@@ -99,7 +99,9 @@ import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
 from gkdsl.analysis.graph import Condition, PlaceTest, ReachabilityGraph, Semantics
-from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.quantitative.ctmc.condition import holds
+from gkdsl.analysis.quantitative.ctmc.firing import edge_values
+from gkdsl.analysis.quantitative.ctmc.reach import reach
 from gkdsl.analysis.statespace import build_graph
 from gkdsl.language import ast, ir
 from gkdsl.net.build import predicate_label
@@ -268,17 +270,17 @@ def decision_mdp(
     """
     graph = build_graph(net, Semantics.GSPN, max_states)
     n = graph.states
-    value = ctmc.edge_values(graph)
+    value = edge_values(graph)
     keep = graph.src != graph.dst  # a firing that changes nothing changes no epoch
     src, dst, fired, value = graph.src[keep], graph.dst[keep], graph.transition[keep], value[keep]
     order = np.argsort(src, kind="stable")
     src, dst, fired, value = src[order], dst[order], fired[order], value[order]
     ptr = np.searchsorted(src, np.arange(n + 1))
 
-    goal_mask = ctmc.holds(graph, goal)
+    goal_mask = holds(graph, goal)
     terminal = goal_mask.copy()
     for t in terminals:
-        terminal |= ctmc.holds(graph, t)
+        terminal |= holds(graph, t)
 
     # -- which markings are decisions ------------------------------------------------
     cp_index = {cp.name: i for i, cp in enumerate(choice_points)}
@@ -328,7 +330,7 @@ def decision_mdp(
     prob = value / total[src]
     impulse = np.zeros(src.size)
     for amount, condition, _ in rewards:
-        held = ctmc.holds(graph, condition)
+        held = holds(graph, condition)
         impulse += amount * (held[dst] & ~held[src])
 
     inner_at = np.full(n, -1, dtype=np.int64)
@@ -1144,7 +1146,7 @@ def _p_goal_ctmc(mdp: DecisionMDP, net: Net, goal: Condition) -> float:
     cut = ~mdp.ending[graph.src]
     cut_graph = replace(graph, src=graph.src[cut], dst=graph.dst[cut],
                         transition=graph.transition[cut], parent=None, parent_transition=None)
-    return float(ctmc.reach(cut_graph, goal).probability)
+    return float(reach(cut_graph, goal).probability)
 
 
 def learn(mdp: DecisionMDP, settings: Settings, *, spec: str, root: str, command: str,

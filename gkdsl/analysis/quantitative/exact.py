@@ -18,7 +18,11 @@ import numpy as np
 
 from gkdsl.analysis.graph import ReachabilityGraph, Semantics
 from gkdsl.analysis.qualitative.check import describe_marking
-from gkdsl.analysis.quantitative import ctmc
+from gkdsl.analysis.quantitative.ctmc.chain import TangibleChain, tangible_chain
+from gkdsl.analysis.quantitative.ctmc.longrun import expected_tokens, probability, throughput
+from gkdsl.analysis.quantitative.ctmc.reach import reach, reach_within
+from gkdsl.analysis.quantitative.ctmc.steady import SteadyState, steady_state
+from gkdsl.analysis.quantitative.ctmc.transient import probability_at
 from gkdsl.analysis.quantitative.measures import Measure, MeasureKind
 from gkdsl.analysis.statespace import build_graph
 from gkdsl.net.model import Net
@@ -41,35 +45,35 @@ class ExactModel:
         self.graph: ReachabilityGraph = build_graph(net, Semantics.GSPN, max_states)
 
     @cached_property
-    def chain(self) -> ctmc.TangibleChain:
-        return ctmc.tangible_chain(self.graph)
+    def chain(self) -> TangibleChain:
+        return tangible_chain(self.graph)
 
     @cached_property
-    def steady(self) -> ctmc.SteadyState:
-        return ctmc.steady_state(self.chain)
+    def steady(self) -> SteadyState:
+        return steady_state(self.chain)
 
     @cached_property
     def _tokens(self) -> np.ndarray:
-        return ctmc.expected_tokens(self.steady)
+        return expected_tokens(self.steady)
 
     @cached_property
     def _throughput(self) -> np.ndarray:
-        return ctmc.throughput(self.steady)
+        return throughput(self.steady)
 
     def value(self, m: Measure) -> Value:
         if m.kind is MeasureKind.EVER:
-            r = ctmc.reach(self.graph, m.condition)
+            r = reach(self.graph, m.condition)
             return Value(m, r.probability, r.certain)
         if m.kind is MeasureKind.TIME_TO:
-            return Value(m, ctmc.reach(self.graph, m.condition).conditional_mean_time)
+            return Value(m, reach(self.graph, m.condition).conditional_mean_time)
         if m.kind is MeasureKind.STEADY:
-            return Value(m, ctmc.probability(self.steady, m.condition))
+            return Value(m, probability(self.steady, m.condition))
         if m.kind is MeasureKind.AT:
             assert m.time is not None
-            return Value(m, float(ctmc.probability_at(self.chain, m.condition, [m.time])[0]))
+            return Value(m, float(probability_at(self.chain, m.condition, [m.time])[0]))
         if m.kind is MeasureKind.WITHIN:
             assert m.time is not None
-            return Value(m, float(ctmc.reach_within(self.graph, m.condition, [m.time])[0]))
+            return Value(m, float(reach_within(self.graph, m.condition, [m.time])[0]))
         if m.kind is MeasureKind.TOKENS:
             assert m.node is not None
             return Value(m, float(self._tokens[self.net.place_index[m.node]]))
@@ -131,7 +135,7 @@ def _transient(model: ExactModel, measures: Sequence[Measure], times: Sequence[f
                   if m.kind in (MeasureKind.EVER, MeasureKind.STEADY)}
     out = []
     for t in times:
-        row = tuple((text, float(ctmc.probability_at(model.chain, m.condition, [t])[0]))
+        row = tuple((text, float(probability_at(model.chain, m.condition, [t])[0]))
                     for text, m in conditions.items())
         out.append((t, row))
     return tuple(out)

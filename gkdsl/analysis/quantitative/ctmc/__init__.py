@@ -1,0 +1,1 @@
+"""The tangible CTMC of a GSPN and what it says, one module per concern."""
