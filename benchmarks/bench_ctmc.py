@@ -1,4 +1,4 @@
-"""Benchmark of gkdsl.ctmc on generated GSPNs of 10^4, 10^5 and 10^6 tangible markings.
+"""Benchmark of gkdsl.analysis.quantitative.ctmc on GSPNs of 10^4 to 10^6 tangible markings.
 
 Run by hand: ``python benchmarks/bench_ctmc.py [--sizes 4 5 6] [--no-storm]``.
 

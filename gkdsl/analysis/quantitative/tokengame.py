@@ -1,9 +1,10 @@
 """Monte Carlo token game for a GSPN, with confidence intervals.
 
-The semantics are those of :mod:`gkdsl.ctmc`: enabled immediate transitions fire
-first, in zero time, the highest priority only, chosen by weight; otherwise the
-enabled exponential transitions race, an infinite-server one at its rate times its
-enabling degree. A marking with nothing enabled keeps its tokens to the horizon.
+The semantics are those of :mod:`gkdsl.analysis.quantitative.ctmc`: enabled
+immediate transitions fire first, in zero time, the highest priority only, chosen
+by weight; otherwise the enabled exponential transitions race, an infinite-server
+one at its rate times its enabling degree. A marking with nothing enabled keeps its
+tokens to the horizon.
 
 All runs advance together: each step updates every run that is still going, with
 enabledness computed for all of them at once from the net's dense matrices, so the
