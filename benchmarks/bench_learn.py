@@ -23,7 +23,15 @@ from typing import TypeVar
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from gkdsl.analysis.learning import learn  # noqa: E402
+from gkdsl.analysis.learning.optimum import solve_optimal  # noqa: E402
+from gkdsl.analysis.learning.policy import deterministic, evaluate, greedy  # noqa: E402
+from gkdsl.analysis.learning.qlearning import q_learning  # noqa: E402
+from gkdsl.analysis.learning.settings import (  # noqa: E402
+    DEFAULT_EPISODES,
+    DEFAULT_REPEATS,
+    Settings,
+)
+from gkdsl.analysis.learning.unit import unit_mdp  # noqa: E402
 from gkdsl.compile.pipeline import compile_spec  # noqa: E402
 
 SPEC = Path(__file__).resolve().parents[1] / "specs" / "goalkeeper.gk"
@@ -43,19 +51,19 @@ def best_of(repeat: int, work: Callable[[], T]) -> tuple[float, T]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     parser.add_argument("--root", default="BallInterception")
-    parser.add_argument("--episodes", type=int, default=learn.DEFAULT_EPISODES)
-    parser.add_argument("--repeats", type=int, default=learn.DEFAULT_REPEATS)
+    parser.add_argument("--episodes", type=int, default=DEFAULT_EPISODES)
+    parser.add_argument("--repeats", type=int, default=DEFAULT_REPEATS)
     parser.add_argument("--repeat", type=int, default=3, help="timed runs; the best counts")
     parser.add_argument("--budget", type=float, default=60.0, help="seconds allowed to learn")
     args = parser.parse_args()
 
-    build, (mdp, _) = best_of(args.repeat, lambda: learn.unit_mdp(compile_spec(SPEC, args.root)))
-    settings = learn.Settings(episodes=args.episodes, repeats=args.repeats)
-    exact, optimum = best_of(args.repeat, lambda: learn.solve_optimal(mdp, settings.gamma))
-    learning_time, learned = best_of(args.repeat, lambda: learn.q_learning(mdp, settings))
-    chosen = learn._greedy(mdp, learned.q)
+    build, (mdp, _) = best_of(args.repeat, lambda: unit_mdp(compile_spec(SPEC, args.root)))
+    settings = Settings(episodes=args.episodes, repeats=args.repeats)
+    exact, optimum = best_of(args.repeat, lambda: solve_optimal(mdp, settings.gamma))
+    learning_time, learned = best_of(args.repeat, lambda: q_learning(mdp, settings))
+    chosen = greedy(mdp, learned.q)
     agree = int(sum(bool(optimum.optimal_rows[r]) for r in chosen))
-    mine, best = (learn.evaluate(mdp, learn.deterministic(mdp, rows), settings.gamma).visits
+    mine, best = (evaluate(mdp, deterministic(mdp, rows), settings.gamma).visits
                   for rows in (chosen, optimum.chosen))
     visits = mine + best
     missed = int(sum(not optimum.optimal_rows[r] and visits[d] > 0 for d, r in enumerate(chosen)))

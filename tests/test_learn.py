@@ -16,8 +16,13 @@ import pytest
 from util import DATA, ROOT, run_gkdsl
 
 from gkdsl.analysis.graph import Semantics
-from gkdsl.analysis.learning import learn
-from gkdsl.analysis.learning.learn import Settings
+from gkdsl.analysis.learning.mdp import ENDS, DecisionMDP, End
+from gkdsl.analysis.learning.optimum import solve_optimal
+from gkdsl.analysis.learning.policy import deterministic, evaluate
+from gkdsl.analysis.learning.report import LearnReport, to_json
+from gkdsl.analysis.learning.settings import Settings
+from gkdsl.analysis.learning.spec import default_root
+from gkdsl.analysis.learning.unit import learn_unit, unit_mdp
 from gkdsl.analysis.quantitative import ctmc
 from gkdsl.analysis.statespace import build_graph
 from gkdsl.compile.pipeline import compile_spec, parse_pass, resolve_pass, run
@@ -27,25 +32,25 @@ GOALKEEPER = ROOT / "specs" / "goalkeeper.gk"
 FAST = Settings(episodes=3_000, repeats=3, runs=2_000)
 
 
-def _mdp(path: Path, root: str | None = None) -> learn.DecisionMDP:
-    return learn.unit_mdp(compile_spec(path, root))[0]
+def _mdp(path: Path, root: str | None = None) -> DecisionMDP:
+    return unit_mdp(compile_spec(path, root))[0]
 
 
 def _report(path: Path, settings: Settings = FAST, root: str | None = None,
-            out: Path | None = None) -> learn.LearnReport:
-    return learn.learn_unit(compile_spec(path, root), settings, "gkdsl learn (test)", out=out)
+            out: Path | None = None) -> LearnReport:
+    return learn_unit(compile_spec(path, root), settings, "gkdsl learn (test)", out=out)
 
 
-def _row(mdp: learn.DecisionMDP, d: int, option: str) -> int:
+def _row(mdp: DecisionMDP, d: int, option: str) -> int:
     lo, hi = int(mdp.first[d]), int(mdp.first[d + 1])
     return next(r for r in range(lo, hi) if mdp.option_name(r) == option)
 
 
-def _policy(mdp: learn.DecisionMDP, choose: dict[int, str]) -> np.ndarray:
-    return learn.deterministic(mdp, np.array([_row(mdp, d, choose[d]) for d in range(mdp.size)]))
+def _policy(mdp: DecisionMDP, choose: dict[int, str]) -> np.ndarray:
+    return deterministic(mdp, np.array([_row(mdp, d, choose[d]) for d in range(mdp.size)]))
 
 
-def _decision_with(mdp: learn.DecisionMDP, predicate: str, holds: bool) -> int:
+def _decision_with(mdp: DecisionMDP, predicate: str, holds: bool) -> int:
     return next(d for d in range(mdp.size) if (predicate in mdp.marking_text(d)) == holds)
 
 
@@ -60,11 +65,11 @@ def test_safe_or_risky_exact_values() -> None:
     assert mdp.reward[safe] == pytest.approx(100 * 10 / 11, abs=1e-9)
     assert mdp.reward[risky] == pytest.approx(50.0, abs=1e-9)
     assert mdp.next_state.sum() == pytest.approx(0.0, abs=1e-15)
-    assert mdp.end[safe, learn.ENDS.index(learn.End.GOAL)] == pytest.approx(1 / 11, abs=1e-12)
-    opt = learn.solve_optimal(mdp, 0.8)
+    assert mdp.end[safe, ENDS.index(End.GOAL)] == pytest.approx(1 / 11, abs=1e-12)
+    opt = solve_optimal(mdp, 0.8)
     assert mdp.option_name(int(opt.chosen[0])) == "Safe"
     assert opt.values[0] == pytest.approx(1000 / 11, abs=1e-9)
-    spec = learn.evaluate(mdp, mdp.spec_policy, 0.8)
+    spec = evaluate(mdp, mdp.spec_policy, 0.8)
     assert spec.p_goal == pytest.approx((1 / 11 + 1 / 2) / 2, abs=1e-12)
     assert spec.value == pytest.approx((1000 / 11 + 50) / 2, abs=1e-9)
 
@@ -83,13 +88,13 @@ def test_two_step_optimum_depends_on_gamma(gamma: float, first: str, value: floa
     assert mdp.reward[build] == pytest.approx(0.0, abs=1e-12)  # Ready pays nothing
     assert mdp.next_state[build, d2] == pytest.approx(0.9, abs=1e-12)
     assert mdp.reward[fast] == pytest.approx(90.0, abs=1e-9)
-    opt = learn.solve_optimal(mdp, gamma)
+    opt = solve_optimal(mdp, gamma)
     assert mdp.option_name(int(opt.chosen[d1])) == first
     assert mdp.option_name(int(opt.chosen[d2])) == "Fast"
     assert opt.values[d1] == pytest.approx(value, abs=1e-9)
     assert opt.q[build] == pytest.approx(0.9 * gamma * 90, abs=1e-9)
     assert opt.value_iteration_gap < 1e-9 and opt.residual < 1e-9
-    best = learn.evaluate(mdp, learn.deterministic(mdp, opt.chosen), gamma)
+    best = evaluate(mdp, deterministic(mdp, opt.chosen), gamma)
     assert best.p_goal == pytest.approx(p_goal, abs=1e-12)
 
 
@@ -97,12 +102,12 @@ def test_windy_state_dependent_optimum() -> None:
     mdp = _mdp(LEARN / "windy.gk")
     calm, windy = _decision_with(mdp, "Windy", False), _decision_with(mdp, "Windy", True)
     assert mdp.start_state[windy] == pytest.approx(0.75, abs=1e-12)
-    opt = learn.solve_optimal(mdp, 0.8)
+    opt = solve_optimal(mdp, 0.8)
     assert mdp.option_name(int(opt.chosen[calm])) == "Grab"
     assert mdp.option_name(int(opt.chosen[windy])) == "Fist"
     assert opt.values[calm] == pytest.approx(500 / 6, abs=1e-9)
     assert opt.values[windy] == pytest.approx(50.0, abs=1e-9)
-    e = learn.evaluate(mdp, learn.deterministic(mdp, opt.chosen), 0.8)
+    e = evaluate(mdp, deterministic(mdp, opt.chosen), 0.8)
     assert e.p_goal == pytest.approx(0.75 * 0.5 + 0.25 / 6, abs=1e-12)
     assert e.visits[windy] == pytest.approx(0.75, abs=1e-12)
 
@@ -115,12 +120,12 @@ def test_no_op_option_comes_back_without_reward() -> None:
     assert mdp.next_state[idle, 0] == 1.0 and mdp.reward[idle] == 0.0
     assert mdp.end[idle].sum() == 0.0  # exactly: no LU rounding lets a no-op 'end'
     assert mdp.reward[go] == pytest.approx(75.0, abs=1e-9)
-    opt = learn.solve_optimal(mdp, 0.8)
+    opt = solve_optimal(mdp, 0.8)
     assert opt.q[idle] == pytest.approx(0.8 * 75, abs=1e-9) and int(opt.chosen[0]) == go
-    waiting = learn.evaluate(mdp, _policy(mdp, {0: "Idle"}), 0.8)
-    assert waiting.ends[learn.ENDS.index(learn.End.NEVER)] == 1.0 and waiting.p_goal == 0.0
+    waiting = evaluate(mdp, _policy(mdp, {0: "Idle"}), 0.8)
+    assert waiting.ends[ENDS.index(End.NEVER)] == 1.0 and waiting.p_goal == 0.0
     assert waiting.value == 0.0
-    spec = learn.evaluate(mdp, mdp.spec_policy, 0.8)
+    spec = evaluate(mdp, mdp.spec_policy, 0.8)
     assert spec.value == pytest.approx(62.5, abs=1e-9)  # V = 37.5 + 0.4 V
 
 
@@ -128,8 +133,8 @@ def test_spec_weights_are_the_spec_net() -> None:
     """The 'before' policy on the MDP is the GSPN itself: gkdsl.ctmc agrees."""
     for name in ("safe_or_risky", "two_step", "windy", "no_op"):
         unit = compile_spec(LEARN / f"{name}.gk")
-        mdp, goal = learn.unit_mdp(unit)
-        p = learn.evaluate(mdp, mdp.spec_policy, 0.8).p_goal
+        mdp, goal = unit_mdp(unit)
+        p = evaluate(mdp, mdp.spec_policy, 0.8).p_goal
         assert unit.net is not None
         assert ctmc.reach(build_graph(unit.net, Semantics.GSPN), goal).probability == \
             pytest.approx(p, abs=1e-12)
@@ -143,7 +148,7 @@ def test_learner_finds_the_optimal_policy(name: str) -> None:
     report = _report(LEARN / f"{name}.gk")
     optimum = report.optimum
     assert all(optimum.optimal_rows[report.learned]), name
-    doc = learn.to_json(report)
+    doc = to_json(report)
     assert doc["gap"]["differing"] == 0 and doc["gap"]["value"] == pytest.approx(0, abs=1e-9)
     assert doc["after"]["p_goal"] == pytest.approx(doc["optimal"]["p_goal"], abs=1e-12)
     # the learned Q-table is close to Q* where the policy goes
@@ -177,9 +182,9 @@ def test_alpha_one_is_equation_3() -> None:
 
 
 def test_seeded_runs_are_reproducible() -> None:
-    a = learn.to_json(_report(LEARN / "windy.gk", Settings(episodes=800, repeats=2, seed=7)))
-    b = learn.to_json(_report(LEARN / "windy.gk", Settings(episodes=800, repeats=2, seed=7)))
-    c = learn.to_json(_report(LEARN / "windy.gk", Settings(episodes=800, repeats=2, seed=8)))
+    a = to_json(_report(LEARN / "windy.gk", Settings(episodes=800, repeats=2, seed=7)))
+    b = to_json(_report(LEARN / "windy.gk", Settings(episodes=800, repeats=2, seed=7)))
+    c = to_json(_report(LEARN / "windy.gk", Settings(episodes=800, repeats=2, seed=8)))
     assert json.dumps(a) == json.dumps(b)
     assert [p["q_learned"] for p in a["policy"]] != [p["q_learned"] for p in c["policy"]]
 
@@ -198,6 +203,7 @@ def test_cli_json_is_reproducible_and_complete(tmp_path: Path) -> None:
     assert doc["settings"]["seed"] == 3 and doc["settings"]["episodes"] == 600
     text = run_gkdsl(*args[:-2])
     assert text.returncode == 0 and "before (spec weights)" in text.stdout
+
 
 
 # -- weights and the written spec -----------------------------------------------------
@@ -226,7 +232,7 @@ def test_written_spec_compiles_with_the_learned_weights(tmp_path: Path) -> None:
     report = _report(LEARN / "windy.gk", Settings(episodes=2000, repeats=2, seed=5, runs=0))
     net = compile_spec(out).net
     assert net is not None
-    written = ctmc.reach(build_graph(net, Semantics.GSPN), learn.unit_mdp(compile_spec(out))[1])
+    written = ctmc.reach(build_graph(net, Semantics.GSPN), unit_mdp(compile_spec(out))[1])
     assert written.probability == pytest.approx(report.rows["written"].p_goal_ctmc, abs=1e-12)
     assert written.probability == pytest.approx(0.5, abs=1e-5)  # Fist everywhere, nearly
 
@@ -269,18 +275,18 @@ def test_goalkeeper_written_spec_compiles(tmp_path: Path) -> None:
 
 
 @pytest.fixture(scope="module")
-def goalkeeper() -> learn.LearnReport:
+def goalkeeper() -> LearnReport:
     return _report(GOALKEEPER, Settings(runs=10_000), root="BallInterception")  # 10 x 10,000
 
 
 def test_goalkeeper_default_root_is_ball_interception() -> None:
     spec = run(GOALKEEPER, None, (parse_pass, resolve_pass)).spec
     assert spec is not None
-    assert learn.default_root(spec) == "BallInterception"
+    assert default_root(spec) == "BallInterception"
 
 
-def test_goalkeeper_before_after_optimal(goalkeeper: learn.LearnReport) -> None:
-    doc = learn.to_json(goalkeeper)
+def test_goalkeeper_before_after_optimal(goalkeeper: LearnReport) -> None:
+    doc = to_json(goalkeeper)
     before, after, optimal = doc["before"], doc["after"], doc["optimal"]
     # the MDP under the spec's weights is the spec's net: gkdsl.ctmc agrees
     assert before["p_goal_ctmc"] == pytest.approx(before["p_goal"], abs=1e-10)
@@ -310,7 +316,7 @@ def test_goalkeeper_before_after_optimal(goalkeeper: learn.LearnReport) -> None:
     assert curve[-1]["value"] == pytest.approx(optimal["value"], rel=1e-2)
 
 
-def test_goalkeeper_written_weights_follow_the_rule(goalkeeper: learn.LearnReport) -> None:
+def test_goalkeeper_written_weights_follow_the_rule(goalkeeper: LearnReport) -> None:
     """Weight 1 for the option with the most expected visits, 1e-6 for the others;
     a choice point the policy never reaches keeps the spec's weights."""
     mdp, proj = goalkeeper.mdp, goalkeeper.projection
@@ -334,12 +340,12 @@ def test_goalkeeper_written_weights_follow_the_rule(goalkeeper: learn.LearnRepor
         assert written == pytest.approx(after.p_goal, abs=1e-4)
 
 
-def test_committed_experiment_is_current(goalkeeper: learn.LearnReport) -> None:
+def test_committed_experiment_is_current(goalkeeper: LearnReport) -> None:
     committed = ROOT / "generated" / "experiments" / "learn-BallInterception.json"
     if not committed.exists():
         pytest.skip("generated/experiments not written yet")
     doc = json.loads(committed.read_text(encoding="utf-8"))
-    fresh = learn.to_json(goalkeeper)
+    fresh = to_json(goalkeeper)
     for key in ("before", "after", "optimal", "written"):
         assert doc[key]["p_goal"] == pytest.approx(fresh[key]["p_goal"], abs=1e-9), key
         assert doc[key]["value"] == pytest.approx(fresh[key]["value"], rel=1e-9), key

@@ -8,6 +8,18 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
+from gkdsl.analysis.learning.settings import (
+    DEFAULT_ALPHA,
+    DEFAULT_CURVE_EVERY,
+    DEFAULT_EPISODES,
+    DEFAULT_EPSILON,
+    DEFAULT_GAMMA,
+    DEFAULT_MAX_STEPS,
+    DEFAULT_REPEATS,
+    DEFAULT_RUNS,
+    MIN_WEIGHT,
+    Settings,
+)
 from gkdsl.cli.common import (
     EXIT_OK,
     SubParsers,
@@ -50,45 +62,43 @@ def _positive_float(text: str) -> float:
 
 
 def register(sub: SubParsers) -> None:
-    from gkdsl.analysis.learning import learn
-
     c = sub.add_parser("learn", help="learn choice weights by Q-learning on the decision MDP "
                        "of a task (GKQ_learning), beside the exact optimum")
     add_set_flag(c)
     c.add_argument("spec", type=Path, metavar="SPEC", help="a .gk spec with `reward` lines")
     c.add_argument("--root", help="task to learn on (default: the innermost task containing "
                    "every choice point, e.g. BallInterception for the goalkeeper)")
-    c.add_argument("--episodes", type=positive_int, default=learn.DEFAULT_EPISODES,
-                   help=f"episodes per repeat (default {learn.DEFAULT_EPISODES:,})")
-    c.add_argument("--repeats", type=positive_int, default=learn.DEFAULT_REPEATS,
+    c.add_argument("--episodes", type=positive_int, default=DEFAULT_EPISODES,
+                   help=f"episodes per repeat (default {DEFAULT_EPISODES:,})")
+    c.add_argument("--repeats", type=positive_int, default=DEFAULT_REPEATS,
                    help=f"independent runs whose Q-tables are averaged "
-                   f"(default {learn.DEFAULT_REPEATS})")
-    c.add_argument("--gamma", type=_unit_interval(True, True), default=learn.DEFAULT_GAMMA,
-                   help=f"discount per decision, in (0, 1) (default {learn.DEFAULT_GAMMA})")
-    c.add_argument("--alpha", type=_unit_interval(True, False), default=learn.DEFAULT_ALPHA,
+                   f"(default {DEFAULT_REPEATS})")
+    c.add_argument("--gamma", type=_unit_interval(True, True), default=DEFAULT_GAMMA,
+                   help=f"discount per decision, in (0, 1) (default {DEFAULT_GAMMA})")
+    c.add_argument("--alpha", type=_unit_interval(True, False), default=DEFAULT_ALPHA,
                    help=f"learning rate, in (0, 1]; 1 is equation (3) verbatim "
-                   f"(default {learn.DEFAULT_ALPHA})")
+                   f"(default {DEFAULT_ALPHA})")
     c.add_argument("--epsilon", type=_unit_interval(False, False),
-                   default=learn.DEFAULT_EPSILON,
+                   default=DEFAULT_EPSILON,
                    help=f"exploration: a random option with this probability "
-                   f"(default {learn.DEFAULT_EPSILON})")
+                   f"(default {DEFAULT_EPSILON})")
     c.add_argument("--seed", type=bound, default=0, help="seed of every random stream "
                    "(default 0)")
     c.add_argument("--temperature", type=_positive_float,
                    help="write softmax weights at this temperature instead of 1 / "
-                   f"{learn.MIN_WEIGHT:g}")
-    c.add_argument("--max-steps", type=positive_int, default=learn.DEFAULT_MAX_STEPS,
+                   f"{MIN_WEIGHT:g}")
+    c.add_argument("--max-steps", type=positive_int, default=DEFAULT_MAX_STEPS,
                    help=f"decisions per episode before it is cut "
-                   f"(default {learn.DEFAULT_MAX_STEPS:,})")
-    c.add_argument("--curve-every", type=positive_int, default=learn.DEFAULT_CURVE_EVERY,
+                   f"(default {DEFAULT_MAX_STEPS:,})")
+    c.add_argument("--curve-every", type=positive_int, default=DEFAULT_CURVE_EVERY,
                    help=f"episodes between learning-curve points "
-                   f"(default {learn.DEFAULT_CURVE_EVERY})")
-    c.add_argument("--runs", type=bound, default=learn.DEFAULT_RUNS,
+                   f"(default {DEFAULT_CURVE_EVERY})")
+    c.add_argument("--runs", type=bound, default=DEFAULT_RUNS,
                    help=f"simulated episodes per policy for the Monte Carlo check; 0: none "
-                   f"(default {learn.DEFAULT_RUNS:,})")
-    c.add_argument("--min-weight", type=_unit_interval(True, True), default=learn.MIN_WEIGHT,
+                   f"(default {DEFAULT_RUNS:,})")
+    c.add_argument("--min-weight", type=_unit_interval(True, True), default=MIN_WEIGHT,
                    help=f"weight written for options the policy never picks "
-                   f"(default {learn.MIN_WEIGHT:g})")
+                   f"(default {MIN_WEIGHT:g})")
     c.add_argument("--reward", action="append", metavar="'V when C'",
                    help="use these rewards instead of the spec's (repeatable), e.g. "
                    "--reward '100 when GKHasBall'")
@@ -103,7 +113,10 @@ def register(sub: SubParsers) -> None:
 
 
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
-    from gkdsl.analysis.learning import learn
+    # numpy and scipy load only here, when learn actually runs
+    from gkdsl.analysis.learning.report import render_text, to_json
+    from gkdsl.analysis.learning.spec import default_root
+    from gkdsl.analysis.learning.unit import command_line, learn_unit
     from gkdsl.cli.output import write_all
     from gkdsl.compile.pipeline import parse_pass, resolve_pass
     from gkdsl.compile.pipeline import run as run_passes
@@ -115,25 +128,25 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     if root is None:
         spec = run_passes(args.spec, None, (parse_pass, resolve_pass), sources).spec
         assert spec is not None
-        root = learn.default_root(spec)
+        root = default_root(spec)
     net, unit = load_net(args.spec, root, sources, args.werror, args.set)
     if args.reward:
         unit = _with_rewards(unit, args.reward)
     goal = None if args.goal is None else (flag_condition(net, args.goal), args.goal)
-    settings = learn.Settings(
+    settings = Settings(
         episodes=args.episodes, repeats=args.repeats, gamma=args.gamma, alpha=args.alpha,
         epsilon=args.epsilon, seed=args.seed, max_steps=args.max_steps,
         curve_every=args.curve_every, temperature=args.temperature, runs=args.runs,
         min_weight=args.min_weight)
-    report = learn.learn_unit(unit, settings, learn.command_line(argv()), goal,
-                              args.max_states, args.output)
+    report = learn_unit(unit, settings, command_line(argv()), goal, args.max_states,
+                        args.output)
     if args.output is not None:
         assert report.spec_text is not None
         write_all({args.output: report.spec_text})
     if args.format == "json":
-        print(json.dumps(learn.to_json(report), indent=2))
+        print(json.dumps(to_json(report), indent=2))
     else:
-        print(learn.render_text(report), end="")
+        print(render_text(report), end="")
         if args.output is not None:
             print(f"  wrote {args.output}")
     return EXIT_OK
