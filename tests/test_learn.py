@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -205,6 +207,16 @@ def test_cli_json_is_reproducible_and_complete(tmp_path: Path) -> None:
     assert text.returncode == 0 and "before (spec weights)" in text.stdout
 
 
+
+def test_learn_flags_register_without_numpy() -> None:
+    # the parser reads the defaults from settings.py; numpy and scipy wait for `run`
+    code = ("import sys, argparse, gkdsl.cli.learn as c; "
+            "c.register(argparse.ArgumentParser().add_subparsers()); "
+            "print(sorted(m for m in ('numpy', 'scipy') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"
 
 # -- weights and the written spec -----------------------------------------------------
 
