@@ -32,7 +32,7 @@ from gkdsl.analysis.graph import PlaceTest, Semantics  # noqa: E402
 from gkdsl.analysis.quantitative.ctmc.chain import TangibleChain, tangible_chain  # noqa: E402
 from gkdsl.analysis.quantitative.ctmc.longrun import probability, throughput  # noqa: E402
 from gkdsl.analysis.quantitative.ctmc.steady import steady_state  # noqa: E402
-from gkdsl.analysis.statespace import build_graph  # noqa: E402
+from gkdsl.analysis.statespace.explorer import build_graph  # noqa: E402
 from gkdsl.net.model import Arc, Kind, Net, Place, Server, Transition  # noqa: E402
 
 STATIONS = 6

@@ -1,4 +1,4 @@
-"""Benchmark of gkdsl.statespace.build_graph against stormpy and pm4py.
+"""Benchmark of gkdsl's reachability-graph builder against stormpy and pm4py.
 
 Run by hand: ``python benchmarks/bench_statespace.py [--repeat 5] [--pm4py-budget 180]
 [--no-storm] [--no-pm4py] [--scale 6]``.
@@ -105,23 +105,25 @@ def _max_rss_mb() -> float:
 
 
 def _gkdsl(name: str, repeat: int) -> Result:
-    from gkdsl.analysis import statespace
+    from gkdsl.analysis.graph import Semantics
+    from gkdsl.analysis.statespace.bounds import place_bounds
+    from gkdsl.analysis.statespace.explorer import Explorer, build_graph
 
     net = _net(name)
-    statespace.place_bounds(net)  # warm scipy's import, outside the timing
+    place_bounds(net)  # warm scipy's import, outside the timing
     base = _peak_start()
     best, cpu, peak = float("inf"), float("inf"), 0.0
     for i in range(repeat):
         start, cpu_start = time.perf_counter(), time.process_time()
-        # The private explorer is build_graph's body; it also tells its footprint.
-        explorer = statespace._Explorer(net, statespace.Semantics.PT, 50_000_000, None)
+        # The explorer is build_graph's body; it also tells its footprint.
+        explorer = Explorer(net, Semantics.PT, 50_000_000, None)
         graph = explorer.run()
         best = min(best, time.perf_counter() - start)
         cpu = min(cpu, time.process_time() - cpu_start)
         if i == 0:
             peak = _peak_since(base)
     tracemalloc.start()
-    statespace.build_graph(net, max_states=50_000_000)
+    build_graph(net, max_states=50_000_000)
     traced = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
     return Result(

@@ -30,7 +30,7 @@ from gkdsl.analysis.quantitative.ctmc.longrun import (
 from gkdsl.analysis.quantitative.ctmc.reach import reach, reach_within
 from gkdsl.analysis.quantitative.ctmc.steady import SteadyState, steady_state
 from gkdsl.analysis.quantitative.ctmc.transient import probability_at, transient
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.model import Arc, Kind, Net, Origin, Place, Server, Transition
 from gkdsl.source.diagnostics import GkError
 

@@ -12,7 +12,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from util import make_net
 
-from gkdsl.analysis import statespace
 from gkdsl.analysis.qualitative.invariants import (
     Semiflows,
     check_invariant,
@@ -21,6 +20,7 @@ from gkdsl.analysis.qualitative.invariants import (
     p_semiflows,
     t_semiflows,
 )
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.model import Arc, Kind, Net, Place, Transition
 from gkdsl.net.pnml_read import read_pnml
 
@@ -120,7 +120,7 @@ def test_mcc_semiflows_satisfy_their_equations(path: Path) -> None:
 
 def test_p_semiflows_are_constant_on_the_reachable_markings() -> None:
     net = read_pnml(MCC / "Philosophers-PT-000005.pnml")
-    graph = statespace.build_graph(net)
+    graph = build_graph(net)
     flows = p_semiflows(net).flows
     assert len(flows) == 10  # a fork and a philosopher cycle per seat
     for flow in flows:

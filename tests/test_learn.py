@@ -19,7 +19,7 @@ from gkdsl.analysis.graph import Semantics
 from gkdsl.analysis.learning import learn
 from gkdsl.analysis.learning.learn import Settings
 from gkdsl.analysis.quantitative.ctmc.reach import reach
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.compile.pipeline import compile_spec, parse_pass, resolve_pass, run
 
 LEARN = DATA / "learn"

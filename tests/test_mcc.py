@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from gkdsl.analysis import statespace  # noqa: E402
 from gkdsl.analysis.graph import Semantics
 from gkdsl.analysis.qualitative.properties import summary
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.pnml_read import read_pnml
 
 MCC = Path(__file__).parent / "data" / "mcc"
@@ -37,7 +37,7 @@ def _flag(value: str) -> bool:
 @pytest.mark.parametrize("row", _rows(), ids=lambda r: r["model"])
 def test_mcc_net(row: dict[str, str]) -> None:
     net = read_pnml(MCC / f"{row['model']}.pnml")
-    s = summary(statespace.build_graph(net, Semantics.PT))
+    s = summary(build_graph(net, Semantics.PT))
     got = {
         "states": s.states,
         "rg_edges": s.edges,

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 from util import make_net
 
-from gkdsl.analysis import statespace
 from gkdsl.analysis.graph import NetProperty, PlaceTest, PropertyKind, ReachabilityGraph, Semantics
 from gkdsl.analysis.qualitative.properties import (
     bounds,
@@ -22,6 +21,7 @@ from gkdsl.analysis.qualitative.properties import (
     stable_places,
     summary,
 )
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.model import Net
 from gkdsl.source.diagnostics import GkError
 
@@ -61,14 +61,14 @@ Builder = Callable[[Net], ReachabilityGraph]
 
 
 def _engine(net: Net) -> ReachabilityGraph:
-    graph: ReachabilityGraph = statespace.build_graph(net, Semantics.PT)
+    graph: ReachabilityGraph = build_graph(net, Semantics.PT)
     return graph
 
 
 @pytest.fixture(params=["naive", "statespace"])
 def build(request: pytest.FixtureRequest) -> Builder:
     """Every test runs on graphs from the naive explorer above (no BFS tree recorded)
-    and from gkdsl.statespace (with its tree), which must agree."""
+    and from statespace.explorer (with its tree), which must agree."""
     return explore if request.param == "naive" else _engine
 
 

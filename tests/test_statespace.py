@@ -11,13 +11,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gkdsl.analysis.graph import ReachabilityGraph, Semantics
-from gkdsl.analysis.statespace import (
-    _layout,
-    build_graph,
-    path_from_parents,
-    place_bounds,
-    shortest_path,
-)
+from gkdsl.analysis.statespace.bounds import place_bounds
+from gkdsl.analysis.statespace.explorer import build_graph
+from gkdsl.analysis.statespace.packing import lane_layout
+from gkdsl.analysis.statespace.paths import path_from_parents, shortest_path
 from gkdsl.net.model import Arc, Kind, Net, Origin, Place, Transition
 from gkdsl.source.diagnostics import GkError
 
@@ -312,7 +309,7 @@ def test_shortest_path_without_a_recorded_tree() -> None:
 def test_packed_covering_matches_lanewise_comparison(
     widths: list[int], data: st.DataObject
 ) -> None:
-    layout = _layout(np.array(widths))
+    layout = lane_layout(np.array(widths))
     top = layout.lane_max
     draw = st.lists(st.tuples(*(st.integers(0, int(m)) for m in top)), min_size=1, max_size=20)
     a = np.array(data.draw(draw), dtype=np.int64).reshape(-1, len(widths))

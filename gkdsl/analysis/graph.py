@@ -29,9 +29,9 @@ class ReachabilityGraph:
     dst: np.ndarray  # (edges,) int64 state index
     transition: np.ndarray  # (edges,) int32 index into net.transitions
     vanishing: np.ndarray  # (states,) bool: an immediate transition is enabled (GSPN)
-    # The BFS tree of gkdsl.statespace.build_graph (None for graphs built elsewhere):
+    # The BFS tree of statespace.explorer.build_graph (None for graphs built elsewhere):
     # parent state and the transition fired from it, -1 for state 0. Following it back
-    # from a state gives a shortest firing sequence (gkdsl.statespace.shortest_path).
+    # from a state gives a shortest firing sequence (statespace.paths.shortest_path).
     parent: np.ndarray | None = None  # (states,) int64
     parent_transition: np.ndarray | None = None  # (states,) int32
 

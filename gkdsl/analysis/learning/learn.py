@@ -102,7 +102,7 @@ from gkdsl.analysis.graph import Condition, PlaceTest, ReachabilityGraph, Semant
 from gkdsl.analysis.quantitative.ctmc.condition import holds
 from gkdsl.analysis.quantitative.ctmc.firing import edge_values
 from gkdsl.analysis.quantitative.ctmc.reach import reach
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.language import ast, ir
 from gkdsl.net.build import predicate_label
 from gkdsl.net.model import Net

@@ -1,6 +1,6 @@
 """The check pass: a compiled spec or a read PNML net -> a verdict on its properties.
 
-Builds the reachability graph (gkdsl.statespace), reads every behavioural
+Builds the reachability graph (gkdsl.analysis.statespace), reads every behavioural
 property off it (gkdsl.properties), computes the exact P- and T-invariants
 (gkdsl.invariants) and proves that each predicate pair and exclusive group is
 conserved. Reports speak the spec's language: markings by their true
@@ -44,7 +44,7 @@ from gkdsl.analysis.qualitative.properties import (
     reversibility,
     stable_places,
 )
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.language import ir
 from gkdsl.net.build import predicate_id, predicate_label
 from gkdsl.net.model import Net, Transition
@@ -189,7 +189,7 @@ def timeless_traps(graph: ReachabilityGraph
     from scipy.sparse import csr_matrix
     from scipy.sparse.csgraph import connected_components
 
-    from gkdsl.analysis.statespace import shortest_path
+    from gkdsl.analysis.statespace.paths import shortest_path
 
     n = graph.states
     if n == 0 or not graph.vanishing.any():

@@ -24,7 +24,7 @@ from gkdsl.analysis.quantitative.ctmc.reach import reach, reach_within
 from gkdsl.analysis.quantitative.ctmc.steady import SteadyState, steady_state
 from gkdsl.analysis.quantitative.ctmc.transient import probability_at
 from gkdsl.analysis.quantitative.measures import Measure, MeasureKind
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.model import Net
 
 STEADY_STATE_SHOWN = 10  # markings listed in the text report, most probable first

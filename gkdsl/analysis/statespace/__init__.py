@@ -1,0 +1,1 @@
+"""The reachability-graph engine behind ``gkdsl check``: breadth-first, batched with numpy."""

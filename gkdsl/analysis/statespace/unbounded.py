@@ -1,0 +1,111 @@
+"""Unboundedness: a new marking covering an ancestor on its tree path, and the GK505 it raises.
+
+Where firing is monotone (no inhibitor arcs, no capacities, no immediate-first
+rule) and no place bound is proved, a marking that covers an ancestor on its BFS
+tree path proves the net unbounded: the path between them pumps tokens.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gkdsl.analysis.statespace.index import EMPTY
+from gkdsl.analysis.statespace.packing import Layout
+from gkdsl.analysis.statespace.paths import path_from_parents
+from gkdsl.net.model import Net, Transition
+from gkdsl.source.diagnostics import GkError, error
+
+_NARROW = 64  # below this many new states, check covering path by path
+
+
+def find_pumping(
+    layout: Layout, store: np.ndarray, parent: np.ndarray, lo: int, mine: np.ndarray
+) -> tuple[int, int] | None:
+    """A (state, ancestor) pair where new state ``lo + i`` (packed ``mine[i]``) covers an
+    ancestor on its tree path, or None. Then the path between them pumps.
+
+    Markings of distinct states differ, so covering is strict covering. Many new
+    states: walk all their paths up together, one ancestor generation per numpy
+    step. Few (deep, narrow graphs): list each path and compare it in one step, so
+    that the numpy calls do not grow with the depth.
+    """
+    if mine.shape[0] < _NARROW:
+        for i in range(mine.shape[0]):
+            found = _on_path(layout, store, parent, lo + i, mine[i : i + 1])
+            if found is not None:
+                return found
+        return None
+    who = np.arange(mine.shape[0])
+    anc = parent[lo : lo + mine.shape[0]].astype(np.int64)
+    while who.size:
+        above = layout.covers(np.take(mine, who, axis=0), np.take(store, anc, axis=0))
+        if above.any():
+            i = int(np.argmax(above))
+            return lo + int(who[i]), int(anc[i])
+        anc = parent[anc].astype(np.int64)
+        up = anc != EMPTY
+        who, anc = who[up], anc[up]
+    return None
+
+
+def _on_path(
+    layout: Layout, store: np.ndarray, parent: np.ndarray, state: int, mine: np.ndarray
+) -> tuple[int, int] | None:
+    path: list[int] = []
+    a = int(parent[state])
+    while a != EMPTY:
+        path.append(a)
+        a = int(parent[a])
+    theirs = np.take(store, path, axis=0)
+    above = layout.covers(np.broadcast_to(mine, theirs.shape), theirs)
+    if above.any():
+        return state, path[int(np.argmax(above))]
+    return None
+
+
+def pumping_error(
+    net: Net,
+    layout: Layout,
+    store: np.ndarray,
+    parent: np.ndarray,
+    parent_t: np.ndarray,
+    pair: tuple[int, int],
+) -> GkError:
+    """GK505 for ``pair`` = (state, covered ancestor), with the firing sequence that pumps."""
+    state, ancestor = pair
+    both = layout.unpack(store[[state, ancestor]]).astype(np.int64)
+    grow = both[0] - both[1]
+    p = int(np.argmax(grow > 0))
+    place = net.places[p]
+    prefix = path_from_parents(parent, parent_t, ancestor)
+    loop = path_from_parents(parent, parent_t, state)[len(prefix) :]
+    lead = _sequence([net.transitions[i].label for i in prefix])
+    cycle = _sequence([net.transitions[i].label for i in loop])
+    message = (
+        f"the net is unbounded: place '{place.label}' can hold arbitrarily many tokens; "
+        f"from the initial marking fire {lead}, then {cycle} can repeat forever and adds "
+        f"{int(grow[p])} token(s) to '{place.label}' each time"
+    )
+    notes = [_step_note(n + 1, net.transitions[i]) for n, i in enumerate(prefix + loop)]
+    notes.insert(len(prefix), f"the pumping loop starts here ({len(loop)} firing(s))")
+    origins = [place.origin] + [net.transitions[i].origin for i in loop]
+    span = next((o.span for o in origins if o is not None and o.span is not None), None)
+    return error("GK505", message, span, *notes)
+
+
+def _sequence(labels: list[str]) -> str:
+    if not labels:
+        return "nothing"
+    if len(labels) > 12:
+        labels = [*labels[:5], f"... {len(labels) - 10} more ...", *labels[-5:]]
+    return "[" + ", ".join(labels) + "]"
+
+
+def _step_note(number: int, transition: Transition) -> str:
+    where = ""
+    if transition.origin is not None:
+        where = f" ({transition.origin.text}"
+        if transition.origin.span is not None:
+            where += f", {transition.origin.span}"
+        where += ")"
+    return f"{number}. fire '{transition.label}'{where}"
