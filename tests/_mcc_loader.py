@@ -1,6 +1,6 @@
 """Load the Model Checking Contest nets for the state-space tests and benchmarks.
 
-The project's PNML reader (``gkdsl.pnml_read.read_pnml``) is used when it is
+The project's PNML reader (``gkdsl.net.pnml.read.read_pnml``) is used when it is
 there; until then a minimal reader of ISO PNML P/T nets stands in. It knows
 only what the MCC P/T files use: places with an initial marking, transitions,
 and arcs with an optional weight, all on pages of one net.
@@ -57,7 +57,7 @@ def _minimal_read(path: Path) -> Net:
 def load(path: Path) -> Net:
     """The net in ``path``, read by the project's reader when it exists."""
     try:
-        from gkdsl.net.pnml_read import read_pnml  # type: ignore[import-not-found,unused-ignore]
+        from gkdsl.net.pnml.read import read_pnml  # type: ignore[import-not-found,unused-ignore]
     except ImportError:
         return _minimal_read(path)
     net: Net = read_pnml(path)

@@ -22,7 +22,7 @@ from gkdsl.analysis.qualitative.invariants import (
 )
 from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.model import Arc, Kind, Net, Place, Transition
-from gkdsl.net.pnml_read import read_pnml
+from gkdsl.net.pnml.read import read_pnml
 
 MCC = Path(__file__).parent / "data" / "mcc"
 if not (MCC / "expected.csv").exists():

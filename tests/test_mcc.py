@@ -15,7 +15,7 @@ import pytest
 from gkdsl.analysis.graph import Semantics
 from gkdsl.analysis.qualitative.properties import summary
 from gkdsl.analysis.statespace.explorer import build_graph
-from gkdsl.net.pnml_read import read_pnml
+from gkdsl.net.pnml.read import read_pnml
 
 MCC = Path(__file__).parent / "data" / "mcc"
 if not (MCC / "expected.csv").exists():

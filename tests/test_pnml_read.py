@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gkdsl.net.model import Kind, Layer, Net, Server
-from gkdsl.net.pnml_read import read_pnml
+from gkdsl.net.pnml.read import read_pnml
 from gkdsl.source.diagnostics import GkError
 
 DATA = Path(__file__).parent / "data"

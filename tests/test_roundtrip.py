@@ -10,7 +10,7 @@ from util import DATA, ROOT
 from gkdsl.compile.emit import Format, render
 from gkdsl.compile.pipeline import compile_spec
 from gkdsl.net.model import Layer, Net
-from gkdsl.net.pnml_read import read_pnml
+from gkdsl.net.pnml.read import read_pnml
 
 SPECS = [(ROOT / "specs" / "goalkeeper.gk", None), (ROOT / "specs" / "goalkeeper.gk", "LeaveGoal"),
          *((p, None) for p in sorted((DATA / "golden").glob("*.gk")))]

@@ -219,7 +219,7 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
              ) -> tuple[Net, object]:
     """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
     from gkdsl.compile.pipeline import ANALYSE, compile_spec
-    from gkdsl.net.pnml_read import read_pnml
+    from gkdsl.net.pnml.read import read_pnml
     from gkdsl.source.diagnostics import render
 
     if target.suffix == ".gk":

@@ -1,0 +1,81 @@
+"""Values inside PNML elements -- counts, rates, booleans, positions, ids -- checked as GK502.
+
+Both dialects read their numbers through these, so that a bad value gets the
+same message, pointing at its element, whichever dialect the file is in.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+from gkdsl.net.pnml.xmltree import Element
+from gkdsl.source.diagnostics import GkError, error
+
+_NATURAL = re.compile(r"[0-9]+")
+_INTEGER = re.compile(r"[+-]?[0-9]+")
+# Plain decimal numbers only: float() would also take "nan", "inf" and "1_0".
+NUM = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
+NUMBER = re.compile(rf"[+-]?{NUM}")
+
+
+def bad(message: str, element: Element) -> GkError:
+    return error("GK502", message, element.span)
+
+
+def natural(text: str, element: Element, what: str, *, positive: bool = False) -> int:
+    """A non-negative (or, with ``positive``, strictly positive) integer."""
+    if _NATURAL.fullmatch(text) is None:
+        if _INTEGER.fullmatch(text) is not None and int(text) < 0:
+            raise bad(f"{what} is negative: '{text}'", element)
+        raise bad(f"{what} is not an integer: '{text}'", element)
+    value = int(text)
+    if positive and value == 0:
+        raise bad(f"{what} must be at least 1, not 0", element)
+    return value
+
+
+def rate_of(text: str, element: Element, what: str) -> float:
+    if NUMBER.fullmatch(text) is None:
+        raise bad(f"{what} is not a number: '{text}'", element)
+    value = float(text)
+    if not math.isfinite(value) or value <= 0:
+        raise bad(f"{what} must be a positive number, not '{text}'", element)
+    return value
+
+
+def boolean(text: str, element: Element, what: str) -> bool:
+    lowered = text.lower()
+    if lowered not in ("true", "false"):
+        raise bad(f"{what} must be 'true' or 'false', not '{text}'", element)
+    return lowered == "true"
+
+
+def position_of(node: Element) -> tuple[float, float] | None:
+    """``<graphics><position x y/>``; absent is fine, present but broken is not."""
+    graphics = node.child("graphics")
+    position = graphics.child("position") if graphics is not None else None
+    if position is None:
+        return None
+    coordinates: list[float] = []
+    for axis in ("x", "y"):
+        text = position.attrs.get(axis, "").strip()
+        if NUMBER.fullmatch(text) is None:
+            raise bad(f"position {axis} is not a number: '{text}'", position)
+        coordinates.append(float(text))
+    return coordinates[0], coordinates[1]
+
+
+def node_id_of(node: Element) -> str:
+    node_id = node.attrs.get("id", "").strip()
+    if not node_id:
+        raise bad(f"<{node.tag}> has no id", node)
+    return node_id
+
+
+def arc_ends(node: Element) -> tuple[str, str]:
+    ends = (node.attrs.get("source", "").strip(), node.attrs.get("target", "").strip())
+    for end, value in zip(("source", "target"), ends, strict=True):
+        if not value:
+            raise bad(f"arc '{node.attrs.get('id', '')}' has no {end}", node)
+    return ends
