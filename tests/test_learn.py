@@ -26,7 +26,7 @@ from gkdsl.analysis.learning.settings import Settings
 from gkdsl.analysis.learning.spec import default_root
 from gkdsl.analysis.learning.unit import learn_unit, unit_mdp
 from gkdsl.analysis.quantitative.ctmc.reach import reach
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.compile.pipeline import compile_spec, parse_pass, resolve_pass, run
 
 LEARN = DATA / "learn"

@@ -61,7 +61,7 @@ from scipy.sparse.csgraph import breadth_first_order, connected_components
 from gkdsl.analysis.graph import Condition, ReachabilityGraph, Semantics
 from gkdsl.analysis.quantitative.ctmc.condition import holds
 from gkdsl.analysis.quantitative.ctmc.firing import edge_values
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.model import Net
 from gkdsl.source.diagnostics import error
 from gkdsl.source.span import Span
