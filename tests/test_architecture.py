@@ -20,7 +20,9 @@ MAY_IMPORT: dict[str, set[str]] = {
     "language": {"source"},
     "compile": {"source", "net", "language"},
     "analysis": {"source", "net", "language"},
-    "cli": {"source", "net", "language", "compile", "analysis"},
+    # the language server: a front end like the CLI, which only starts it (`gkdsl lsp`)
+    "editor": {"source", "net", "language", "compile", "analysis"},
+    "cli": {"source", "net", "language", "compile", "analysis", "editor"},
 }
 TOP_LEVEL = {"__init__", "__main__"}
 
