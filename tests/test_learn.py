@@ -222,7 +222,7 @@ def test_learn_flags_register_without_numpy() -> None:
 
 
 def _decision_weights(path: Path, root: str | None = None) -> dict[tuple[str, str], float]:
-    net = compile_spec(path, root).net
+    net = compile_spec(path, root, search=(GOALKEEPER.parent,)).net
     assert net is not None
     return {t.decision: t.rate for t in net.transitions if t.decision is not None}
 
@@ -266,19 +266,24 @@ def test_softmax_weights(tmp_path: Path) -> None:
 
 
 def test_goalkeeper_written_spec_compiles(tmp_path: Path) -> None:
-    """Written elsewhere than specs/: the import of field.gk is made relative."""
+    """Written elsewhere than specs/: the import of field.gk is made relative, and
+    reading it needs specs/ as an import path (imports stay inside the folders the
+    user names)."""
     out = tmp_path / "goalkeeper.learned.gk"
     report = _report(GOALKEEPER, Settings(episodes=2000, repeats=2, runs=0),
                      root="BallInterception", out=out)
     assert report.spec_text is not None
     out.write_text(report.spec_text, encoding="utf-8")
-    unit = compile_spec(out, "BallInterception")
+    refused = run_gkdsl("check", out, "--root", "BallInterception")
+    assert refused.returncode == 2 and "error[GK001]: cannot import" in refused.stderr
+    unit = compile_spec(out, "BallInterception", search=(GOALKEEPER.parent,))
     assert unit.net is not None and not unit.warnings
     weights = _decision_weights(out, "BallInterception")
     for (point, option), w in weights.items():
         assert w == report.projection.weights[point][option]
     # the same net but for the weights: gkdsl check says what it says of the spec
-    check = run_gkdsl("check", out, "--root", "BallInterception")
+    check = run_gkdsl("check", out, "--root", "BallInterception",
+                      "--import-path", GOALKEEPER.parent)
     original = run_gkdsl("check", GOALKEEPER, "--root", "BallInterception")
     assert check.returncode == original.returncode, check.stdout + check.stderr
 

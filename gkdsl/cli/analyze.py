@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 from gkdsl.cli.common import (
     EXIT_OK,
@@ -14,6 +13,7 @@ from gkdsl.cli.common import (
     load_net,
     time_value,
 )
+from gkdsl.cli.output import dumps as strict_json
 from gkdsl.source.diagnostics import SourceCache
 
 
@@ -35,13 +35,14 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.analysis.quantitative import exact as analysis
     from gkdsl.analysis.quantitative.measures import parse_measure
 
-    net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
+    net, unit = load_net(args.target, args.root, sources, args.werror, args.set,
+                          args.import_path)
     texts = args.measure or default_measures(unit, net)
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     report = analysis.analyze(net, str(args.target), measures, args.time or (),
                               args.max_states)
     if args.format == "json":
-        print(json.dumps(analysis.to_json(report), indent=2))
+        print(strict_json(analysis.to_json(report)))
     else:
         print(analysis.render_text(report), end="")
     return EXIT_OK

@@ -16,12 +16,16 @@ from gkdsl.cli.common import (
     EXIT_FAILED,
     EXIT_OK,
     SubParsers,
+    add_import_path,
     add_max_states,
+    add_root,
     add_set_flag,
     bound,
     flag_condition,
+    inputs_of,
     load_net,
 )
+from gkdsl.cli.output import dumps as strict_json
 from gkdsl.source.diagnostics import GkError, SourceCache
 
 if TYPE_CHECKING:
@@ -34,8 +38,9 @@ def register(sub: SubParsers) -> None:
                        "declared properties on the full net")
     c.add_argument("targets", type=Path, nargs="+", metavar="TARGET",
                    help="a .gk spec or a PNML file (PIPE or ISO); several are checked in turn")
-    c.add_argument("--root", help="task to build instead of the spec's root")
+    add_root(c)
     add_set_flag(c)
+    add_import_path(c)
     c.add_argument("--semantics", choices=[s.value for s in Semantics], default="gspn",
                    help="gspn: immediate transitions first (default); pt: plain firing")
     add_max_states(c)
@@ -98,7 +103,8 @@ def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
     from gkdsl.analysis.qualitative import check as checking
     from gkdsl.compile.pipeline import Unit
 
-    net, unit = load_net(target_path, args.root, sources, args.werror, args.set)
+    net, unit = load_net(target_path, args.root, sources, args.werror, args.set,
+                         args.import_path)
     if isinstance(unit, Path):
         target = checking.target_from_net(net, str(target_path))
     else:
@@ -118,24 +124,28 @@ def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
     """Check every target; bad input in one is reported and the others still run."""
     from gkdsl.analysis.qualitative import check as checking
-    from gkdsl.cli.output import write_all
+    from gkdsl.cli.output import json_errors, write_all
     from gkdsl.source.diagnostics import emit
 
     reports: list[CheckReport] = []
+    documents: list[object] = []  # for --format json: each report, or the target's error
     bad_input = False
     for target_path in args.targets:
         try:
             reports.append(_check_one(target_path, args, sources))
+            documents.append(checking.to_json(reports[-1]))
         except GkError as exc:
             if len(args.targets) == 1:
                 raise
             emit(exc.diagnostics, sources)
+            documents.append({"target": str(target_path), **json.loads(
+                json_errors(list(exc.diagnostics)))})
             bad_input = True
     if args.junit is not None:
-        write_all({args.junit: checking.junit_xml(reports)})
+        write_all({args.junit: checking.junit_xml(reports)},
+                  inputs_of(sources, *args.targets), {args.junit: str(args.junit)})
     if args.format == "json":
-        documents = [checking.to_json(r) for r in reports]
-        print(json.dumps(documents[0] if len(args.targets) == 1 else documents, indent=2))
+        print(strict_json(documents[0] if len(args.targets) == 1 else documents))
     else:
         print("\n".join(checking.render_text(r) for r in reports), end="")
     if bad_input:

@@ -8,6 +8,7 @@ use them, so that registering the commands stays cheap.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import re
 import sys
@@ -132,6 +133,29 @@ def positive_int(text: str) -> int:
     return value
 
 
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def task_name(text: str) -> str:
+    """--root: a task's name as the grammar writes it (not empty, no path characters:
+    the name becomes part of output file names)."""
+    if not _NAME.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a task name (letters, digits "
+                                         "and _, not starting with a digit)")
+    return text
+
+
+def seed(text: str) -> int:
+    """--seed: a whole number >= 0 (numpy's generators take no negative seed)."""
+    try:
+        value = int(text.replace("_", ""))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if not 0 <= value < 2**63:
+        raise argparse.ArgumentTypeError(f"a seed must be between 0 and 2**63 - 1, got {text}")
+    return value
+
+
 def bound(text: str) -> int:
     try:
         value = int(text)
@@ -192,13 +216,31 @@ def add_max_states(parser: argparse.ArgumentParser) -> None:
                         help="stop with exit 2 past this many markings (default 10,000,000)")
 
 
+def add_import_path(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--import-path", type=Path, action="append", default=[],
+                        metavar="DIR", help="a folder imports may also come from (repeatable); "
+                        "otherwise only the spec's own folder")
+
+
+def add_root(parser: argparse.ArgumentParser, text: str = "task to build instead of the "
+             "spec's root") -> None:
+    parser.add_argument("--root", type=task_name, help=text)
+
+
 def add_target_arguments(c: argparse.ArgumentParser) -> None:
-    """TARGET, --root, --max-states, --werror and --set, as analyze, simulate and sweep take."""
+    """TARGET, --root, --max-states, --werror, --set and --import-path, as analyze,
+    simulate and sweep take."""
     c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
-    c.add_argument("--root", help="task to build instead of the spec's root")
+    add_root(c)
     add_max_states(c)
     c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
     add_set_flag(c)
+    add_import_path(c)
+
+
+def inputs_of(sources: SourceCache, *paths: Path) -> list[Path]:
+    """Every file this run read (specs, their imports, the targets): never an output."""
+    return [*(Path(n) for n in sources.names() if n != COMMAND_LINE), *paths]
 
 
 # -- targets: a spec or a PNML file ---------------------------------------------
@@ -215,15 +257,15 @@ def report_warnings(warnings: Sequence[Diagnostic], sources: SourceCache, werror
 
 
 def load_net(target: Path, root: str | None, sources: SourceCache,
-             werror: bool = False, constants: Sequence[tuple[str, float]] = ()
-             ) -> tuple[Net, object]:
+             werror: bool = False, constants: Sequence[tuple[str, float]] = (),
+             search: Sequence[Path] = ()) -> tuple[Net, object]:
     """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
     from gkdsl.compile.pipeline import ANALYSE, compile_spec
     from gkdsl.net.pnml.read import read_pnml
     from gkdsl.source.diagnostics import render
 
     if target.suffix == ".gk":
-        unit = compile_spec(target, root, sources, constants, ANALYSE)
+        unit = compile_spec(target, root, sources, constants, ANALYSE, search)
         for w in unit.warnings:
             print(render(w, sources), file=sys.stderr)
         if werror and unit.warnings:
@@ -235,7 +277,20 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
         raise GkError(cli_error("--root applies to .gk specs, not to PNML files", "--root"))
     if constants:
         raise GkError(cli_error("--set applies to .gk specs, not to PNML files", "--set"))
+    read_target(target, sources)
     return read_pnml(target), target
+
+
+def read_target(target: Path, sources: SourceCache) -> bytes:
+    """A PNML target read as untrusted input (a regular file, capped; never a FIFO or a
+    device), and kept for quoting its lines in diagnostics."""
+    from gkdsl.source.files import MAX_PNML_BYTES, read_capped
+
+    data = read_capped(target, MAX_PNML_BYTES, what="PNML file")
+    # In another encoding its diagnostics are shown without the line.
+    with contextlib.suppress(UnicodeDecodeError):
+        sources.add(str(target), data.decode("utf-8"))
+    return data
 
 
 def flag_condition(net: Net, text: str) -> Condition:

@@ -11,7 +11,10 @@ from gkdsl.cli.common import (
     EXIT_OK,
     Parser,
     SubParsers,
+    add_import_path,
+    add_root,
     add_set_flag,
+    inputs_of,
     report_warnings,
     span_of_argument,
 )
@@ -36,12 +39,13 @@ def register(sub: SubParsers) -> None:
     c = sub.add_parser("compile", help="compile a .gk spec to PNML (PIPE and ISO) and dot")
     c.add_argument("spec", type=Path)
     c.add_argument("-o", "--output", type=Path, default=Path("."), help="output directory")
-    c.add_argument("--root", help="task to build instead of the spec's root")
+    add_root(c)
     c.add_argument("--format", type=_formats, default=(Format.PIPE, Format.PNML),
                    help="comma-separated: pipe, pnml, dot (default pipe,pnml)")
     c.add_argument("--layers", action="store_true", help="also write each layer's net")
     c.add_argument("--werror", action="store_true", help="treat warnings as errors")
     add_set_flag(c)
+    add_import_path(c)
     c.set_defaults(handler=run)
 
 
@@ -63,13 +67,21 @@ def _on_command_line(d: Diagnostic, args: argparse.Namespace) -> Diagnostic:
     return replace(d, span=span_of_argument(index))
 
 
+def _output_argument(args: argparse.Namespace) -> str:
+    """What on the command line named the output folder: -o's value, else the spec."""
+    given = any(a in ("-o", "--output") or a.startswith(("--output=", "-o"))
+                for a in Parser.argv)
+    return str(args.output) if given else str(args.spec)
+
+
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.cli.output import write_all
     from gkdsl.compile.emit import render as render_net
     from gkdsl.compile.pipeline import compile_spec
 
     try:
-        unit = compile_spec(args.spec, args.root, sources, args.set)
+        unit = compile_spec(args.spec, args.root, sources, args.set,
+                            search=args.import_path)
     except GkError as exc:
         raise GkError(*(_on_command_line(d, args) for d in exc.diagnostics)) from None
     if report_warnings(unit.warnings, sources, args.werror):
@@ -80,7 +92,8 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
         nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", n) for n in unit.layers.all()]
     files = {args.output / f"{stem}{fmt.suffix}": render_net(net, fmt)
              for stem, net in nets for fmt in args.format}
-    write_all(files)
+    write_all(files, inputs_of(sources, args.spec),
+              {path: _output_argument(args) for path in files})
     for path in files:
         print(path)
     return EXIT_OK

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from collections.abc import Callable
 from pathlib import Path
@@ -23,16 +22,21 @@ from gkdsl.analysis.learning.settings import (
 from gkdsl.cli.common import (
     EXIT_OK,
     SubParsers,
+    add_import_path,
     add_max_states,
+    add_root,
     add_set_flag,
     argv,
     argv_span,
     bound,
     cli_error,
     flag_condition,
+    inputs_of,
     load_net,
     positive_int,
+    seed,
 )
+from gkdsl.cli.output import dumps as strict_json
 from gkdsl.source.diagnostics import GkError, SourceCache
 
 
@@ -66,8 +70,9 @@ def register(sub: SubParsers) -> None:
                        "of a task (GKQ_learning), beside the exact optimum")
     add_set_flag(c)
     c.add_argument("spec", type=Path, metavar="SPEC", help="a .gk spec with `reward` lines")
-    c.add_argument("--root", help="task to learn on (default: the innermost task containing "
-                   "every choice point, e.g. BallInterception for the goalkeeper)")
+    add_root(c, "task to learn on (default: the innermost task containing every choice "
+             "point, e.g. BallInterception for the goalkeeper)")
+    add_import_path(c)
     c.add_argument("--episodes", type=positive_int, default=DEFAULT_EPISODES,
                    help=f"episodes per repeat (default {DEFAULT_EPISODES:,})")
     c.add_argument("--repeats", type=positive_int, default=DEFAULT_REPEATS,
@@ -82,7 +87,7 @@ def register(sub: SubParsers) -> None:
                    default=DEFAULT_EPSILON,
                    help=f"exploration: a random option with this probability "
                    f"(default {DEFAULT_EPSILON})")
-    c.add_argument("--seed", type=bound, default=0, help="seed of every random stream "
+    c.add_argument("--seed", type=seed, default=0, help="seed of every random stream "
                    "(default 0)")
     c.add_argument("--temperature", type=_positive_float,
                    help="write softmax weights at this temperature instead of 1 / "
@@ -126,10 +131,12 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
                                 "choice points are declared there", str(args.spec)))
     root = args.root
     if root is None:
-        spec = run_passes(args.spec, None, (parse_pass, resolve_pass), sources).spec
+        spec = run_passes(args.spec, None, (parse_pass, resolve_pass), sources,
+                          search=args.import_path).spec
         assert spec is not None
         root = default_root(spec)
-    net, unit = load_net(args.spec, root, sources, args.werror, args.set)
+    net, unit = load_net(args.spec, root, sources, args.werror, args.set,
+                         args.import_path)
     if args.reward:
         unit = _with_rewards(unit, args.reward)
     goal = None if args.goal is None else (flag_condition(net, args.goal), args.goal)
@@ -142,9 +149,10 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
                         args.output)
     if args.output is not None:
         assert report.spec_text is not None
-        write_all({args.output: report.spec_text})
+        write_all({args.output: report.spec_text}, inputs_of(sources, args.spec),
+                  {args.output: str(args.output)})
     if args.format == "json":
-        print(json.dumps(to_json(report), indent=2))
+        print(strict_json(to_json(report)))
     else:
         print(render_text(report), end="")
         if args.output is not None:

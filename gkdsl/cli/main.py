@@ -19,6 +19,7 @@ from gkdsl.cli.common import (
     Parser,
     placed,
 )
+from gkdsl.cli.output import json_errors
 from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache, emit
 
 # The commands, in the order `gkdsl --help` lists them.
@@ -36,6 +37,18 @@ def build_parser() -> Parser:
     return p
 
 
+# The commands whose --format json makes errors a JSON object on stdout too.
+_JSON_COMMANDS = {"check", "analyze", "simulate", "learn"}
+
+
+def wants_json(args: Sequence[str]) -> bool:
+    """Whether this run asked for JSON (read from argv: the parse itself may have failed)."""
+    if not args or args[0] not in _JSON_COMMANDS:
+        return False
+    pairs = zip(args, [*args[1:], ""], strict=True)
+    return "--format=json" in args or any(a == "--format" and b == "json" for a, b in pairs)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args_list = list(sys.argv[1:] if argv is None else argv)
     sources = SourceCache()
@@ -46,17 +59,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         handler: Handler = args.handler
         return handler(args, sources)
     except GkError as exc:
-        emit([placed(d, args_list) for d in exc.diagnostics], sources)
-        return EXIT_BAD_INPUT
+        return _bad_input([placed(d, args_list) for d in exc.diagnostics], sources, args_list)
     except KeyboardInterrupt:
         print("gkdsl: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
         return EXIT_OK
     except RecursionError:
-        emit([Diagnostic("GK007", "the spec nests sub-tasks too deeply to expand "
-                         "(a chain of calls hundreds deep); flatten it")], sources)
-        return EXIT_BAD_INPUT
+        # The spec's own nesting is measured before it is expanded (a positioned GK007);
+        # this is the backstop for any other input nested deeper than Python recurses.
+        return _bad_input([Diagnostic("GK007", "the input is nested too deeply to process "
+                                      "(hundreds of levels)")], sources, args_list)
     except MemoryError:
         print("gkdsl: error: out of memory; for check and analyze, lower --max-states",
               file=sys.stderr)
@@ -68,6 +81,13 @@ def main(argv: Sequence[str] | None = None) -> int:
               "  this is a bug in gkdsl, not in your input; rerun with GKDSL_DEBUG=1 for "
               "the traceback and report it", file=sys.stderr)
         return EXIT_INTERNAL
+
+
+def _bad_input(diagnostics: list[Diagnostic], sources: SourceCache, args: list[str]) -> int:
+    emit(diagnostics, sources)
+    if wants_json(args):
+        print(json_errors(diagnostics))
+    return EXIT_BAD_INPUT
 
 
 if __name__ == "__main__":

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 
 from gkdsl.cli.common import (
@@ -15,7 +14,9 @@ from gkdsl.cli.common import (
     horizon,
     load_net,
     runs_of,
+    seed,
 )
+from gkdsl.cli.output import dumps as strict_json
 from gkdsl.source.diagnostics import SourceCache
 
 
@@ -23,7 +24,7 @@ def register(sub: SubParsers) -> None:
     c = sub.add_parser("simulate", help="Monte Carlo token game with confidence intervals")
     add_target_arguments(c)
     c.add_argument("--runs", type=runs_of, default=1000, help="runs, at least 2 (default 1000)")
-    c.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    c.add_argument("--seed", type=seed, default=1, help="random seed (default 1)")
     c.add_argument("--horizon", type=horizon, default=None,
                    help="simulated time per run (default 1000)")
     c.add_argument("--measure", action="append", metavar="M", help="as for analyze")
@@ -36,14 +37,15 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.analysis.quantitative.measures import parse_measure
     from gkdsl.analysis.quantitative.tokengame import simulate
 
-    net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
+    net, unit = load_net(args.target, args.root, sources, args.werror, args.set,
+                          args.import_path)
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     until = args.horizon or DEFAULT_HORIZON
     estimates = estimate(net, measures, args.runs, args.seed, until)
     whole = simulate(net, args.runs, until, args.seed, warmup=until / 2)
     if args.format == "json":
-        print(json.dumps({
+        print(strict_json({
             "target": str(args.target), "net": net.name, "runs": args.runs,
             "seed": args.seed, "horizon": until, "firings": whole.firings,
             "measures": {m.text: _estimate_json(e) for m, e in zip(measures, estimates,
@@ -52,7 +54,7 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
                                 for p, e in zip(net.places, whole.tokens, strict=True)},
             "throughput": {t.id: _estimate_json(e)
                            for t, e in zip(net.transitions, whole.throughput, strict=True)},
-        }, indent=2))
+        }))
         return EXIT_OK
     print(f"{args.target}: net {net.name}: {args.runs:,} runs to time {until:g}, "
           f"seed {args.seed}, 95% confidence intervals")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -15,8 +16,10 @@ from gkdsl.cli.common import (
     cli_error,
     default_measures,
     horizon,
+    inputs_of,
     load_net,
     runs_of,
+    seed,
 )
 from gkdsl.source.diagnostics import GkError, SourceCache
 
@@ -65,7 +68,7 @@ def register(sub: SubParsers) -> None:
     c.add_argument("--runs", type=_runs_or_none, default=1000,
                    help="simulation runs per point (at least 2), 0 for exact figures only "
                    "(default 1000)")
-    c.add_argument("--seed", type=int, default=1, help="simulation seed (default 1)")
+    c.add_argument("--seed", type=seed, default=1, help="simulation seed (default 1)")
     c.add_argument("--horizon", type=horizon, default=None,
                    help="simulated time per run (default 1000)")
     c.add_argument("-o", "--output", type=Path, help="write the CSV here too")
@@ -82,12 +85,12 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
         options_of,
         plot_png,
         to_csv,
-        weights_at,
         with_choice_weights,
     )
     from gkdsl.cli.output import write_all
 
-    net, unit = load_net(args.target, args.root, sources, args.werror, args.set)
+    net, unit = load_net(args.target, args.root, sources, args.werror, args.set,
+                          args.import_path)
     options = options_of(net, args.choice)
     swept = args.option or next(iter(options))
     fixed = dict(args.fix or ())
@@ -95,15 +98,14 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
         if name not in options:
             raise GkError(cli_error(f"choice point {args.choice} has no option '{name}' "
                                     f"(options: {', '.join(options)})", name, "GK101"))
+    _check_fixed(args, options, swept, fixed)
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     horizon_measures = [within_horizon(m, args.horizon) for m in measures]
     rows = []
-    for w in args.weights:
-        weights = weights_at(options, swept, w, fixed)
-        if any(v < -1e-12 for v in weights.values()):
-            raise GkError(cli_error(f"the fixed weights leave {1 - w - sum(fixed.values()):g} "
-                                    f"for the other options at {swept}={w:g}", "--fix"))
+    # Every point is checked before the first is analysed: a bad one fails at once.
+    points = [(w, _point_weights(args, options, swept, w, fixed)) for w in args.weights]
+    for w, weights in points:
         point = with_choice_weights(net, args.choice, weights)
         model = ExactModel(point, args.max_states)
         exact = tuple(model.value(m).value for m in measures)
@@ -122,9 +124,34 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
                   file=sys.stderr)
         else:
             files[args.plot] = png
-    write_all(files)
+    write_all(files, inputs_of(sources, args.target),
+              {path: str(path) for path in files})
     print(text, end="")
     return EXIT_OK
+
+
+def _check_fixed(args: argparse.Namespace, options: dict[str, float], swept: str,
+                 fixed: dict[str, float]) -> None:
+    """--fix weights are shares of 1: together they must leave room for the swept one."""
+    if swept in fixed:
+        raise GkError(cli_error(f"--fix holds {swept}, the option being swept", swept))
+    total = math.fsum(fixed.values())
+    if total > 1 + 1e-12:
+        raise GkError(cli_error(f"the --fix weights sum to {total:g}, more than 1", "--fix"))
+
+
+def _point_weights(args: argparse.Namespace, options: dict[str, float], swept: str,
+                   w: float, fixed: dict[str, float]) -> dict[str, float]:
+    from gkdsl.analysis.quantitative.sweep import weights_at
+
+    weights = weights_at(options, swept, w, fixed)
+    if any(v < -1e-12 for v in weights.values()):
+        raise GkError(cli_error(f"the fixed weights leave {1 - w - sum(fixed.values()):g} "
+                                f"for the other options at {swept}={w:g}", "--fix"))
+    if not any(v > 0 for v in weights.values()):
+        raise GkError(cli_error(f"at {swept}={w:g} every option of {args.choice} has "
+                                "weight 0: the choice could not be made", "--weights"))
+    return weights
 
 
 def _simulated(net: Net, measures: list[Measure], args: argparse.Namespace

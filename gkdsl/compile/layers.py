@@ -16,6 +16,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from gkdsl.compile.expansion import check_expansion
 from gkdsl.language import ir
 from gkdsl.language.resolve import called_actions
 from gkdsl.net.build import NetBuilder, predicate_id, predicate_label
@@ -391,13 +392,15 @@ def _builder(spec: ir.Spec, layer_name: str, layer: Layer) -> NetBuilder:
 def _actions_of(spec: ir.Spec, root: str) -> list[str]:
     """Actions the root's plan runs, in first-use order, sub-tasks expanded."""
     seen: dict[str, None] = {}
+    visited: set[str] = set()  # a task called twice adds no new action the second time
 
     def visit(task: str) -> None:
+        visited.add(task)
         body = spec.task(task).body
         for step in ir.walk(body):
             if isinstance(step, ir.RunAction):
                 seen.setdefault(step.action, None)
-            elif isinstance(step, ir.RunTask):
+            elif isinstance(step, ir.RunTask) and step.task not in visited:
                 visit(step.task)
 
     visit(root)
@@ -414,6 +417,7 @@ def build_layers(spec: ir.Spec, root: str | None = None) -> Layers:
         known = ", ".join(t.name for t in spec.tasks) or "none"
         raise error("GK104", f"unknown root task '{chosen}'",
                     spec.root_span if root is None else None, f"tasks in the spec: {known}")
+    check_expansion(spec, chosen)
     return Layers(chosen, environment_layer(spec), executor_layer(spec, _actions_of(spec, chosen)),
                   coordinator_layer(spec, chosen))
 

@@ -20,7 +20,7 @@ from gkdsl.language import ast, ir
 from gkdsl.language.parse import parse
 from gkdsl.language.resolve import resolve
 from gkdsl.net.model import Net
-from gkdsl.source.diagnostics import Diagnostic, SourceCache
+from gkdsl.source.diagnostics import Diagnostic, SourceCache, error
 
 
 @dataclass(frozen=True)
@@ -34,6 +34,7 @@ class Unit:
     layers: Layers | None = None
     net: Net | None = None
     constants: tuple[tuple[str, float], ...] = ()  # --set overrides of `const`s
+    search: tuple[Path, ...] = ()  # --import-path folders imports may also come from
 
     @property
     def stem(self) -> str:
@@ -43,7 +44,7 @@ class Unit:
 
 
 def parse_pass(u: Unit) -> Unit:
-    return replace(u, modules=parse(u.path, u.sources))
+    return replace(u, modules=parse(u.path, u.sources, u.search))
 
 
 def resolve_pass(u: Unit) -> Unit:
@@ -53,6 +54,10 @@ def resolve_pass(u: Unit) -> Unit:
 
 def layers_pass(u: Unit) -> Unit:
     assert u.spec is not None
+    if u.root is None and u.spec.root is None:
+        # Point where the missing `root` line would go: the end of the spec.
+        raise error("GK105", f"{u.spec.file} declares no root task; add `root TaskName` "
+                    "or pass --root", u.sources.end(u.spec.file))
     return replace(u, layers=build_layers(u.spec, u.root))
 
 
@@ -80,9 +85,9 @@ ANALYSE: tuple[Pass, ...] = COMPILE[:-1]
 
 def run(path: str | Path, root: str | None = None, passes: tuple[Pass, ...] = COMPILE,
         sources: SourceCache | None = None,
-        constants: Sequence[tuple[str, float]] = ()) -> Unit:
+        constants: Sequence[tuple[str, float]] = (), search: Sequence[Path] = ()) -> Unit:
     unit = Unit(Path(path), root, sources if sources is not None else SourceCache(),
-                constants=tuple(constants))
+                constants=tuple(constants), search=tuple(search))
     with _no_cyclic_gc():
         for step in passes:
             unit = step(unit)
@@ -106,6 +111,6 @@ def _no_cyclic_gc() -> Iterator[None]:
 def compile_spec(path: str | Path, root: str | None = None,
                  sources: SourceCache | None = None,
                  constants: Sequence[tuple[str, float]] = (),
-                 passes: tuple[Pass, ...] = COMPILE) -> Unit:
+                 passes: tuple[Pass, ...] = COMPILE, search: Sequence[Path] = ()) -> Unit:
     """Parse, resolve, build layers, merge and lay out; raises GkError."""
-    return run(path, root, passes, sources, constants)
+    return run(path, root, passes, sources, constants, search)

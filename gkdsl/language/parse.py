@@ -7,6 +7,7 @@ become GK002 diagnostics that name the expected tokens in words.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -18,6 +19,7 @@ from lark.tree import Meta
 
 from gkdsl.language import ast
 from gkdsl.source.diagnostics import SourceCache, error
+from gkdsl.source.files import MAX_SPEC_BYTES, ImportRoots, locate_import, read_capped
 from gkdsl.source.span import Span
 
 
@@ -283,29 +285,30 @@ def parse_text(text: str, file: str) -> ast.Module:
 
 
 def read_source(path: Path, sources: SourceCache, span: Span | None = None) -> str:
+    """The text of a spec file, read as untrusted input (see gkdsl.source.files)."""
+    data = read_capped(path, MAX_SPEC_BYTES, span, ".gk file")
     try:
-        text = path.read_text(encoding="utf-8-sig")  # a leading BOM is not part of the text
-    except FileNotFoundError:
-        raise error("GK001", f"no such file: {path}", span) from None
-    except IsADirectoryError:
-        raise error("GK001", f"is a directory, not a .gk file: {path}", span) from None
+        text = data.decode("utf-8-sig")  # a leading BOM is not part of the text
     except UnicodeDecodeError as exc:
         raise error("GK001", f"not UTF-8 text: {path} (byte {exc.start})", span) from None
-    except OSError as exc:
-        raise error("GK001", f"cannot read {path}: {exc.strerror}", span) from None
     sources.add(str(path), text)
     return text
 
 
-def parse(path: str | Path, sources: SourceCache) -> tuple[ast.Module, ...]:
-    """The file and everything it imports, each once, imports before importers."""
+def parse(path: str | Path, sources: SourceCache,
+          search: Sequence[Path] = ()) -> tuple[ast.Module, ...]:
+    """The file and everything it imports, each once, imports before importers.
+
+    Imports may only reach .gk files under the spec's folder or a ``search``
+    folder (--import-path), so a spec cannot make gkdsl read and quote any file."""
     loaded: dict[Path, ast.Module] = {}
-    _load(Path(path), sources, loaded, stack=(), span=None)
+    roots = ImportRoots.of(Path(path), search)
+    _load(Path(path), sources, loaded, stack=(), span=None, roots=roots)
     return tuple(loaded.values())
 
 
 def _load(path: Path, sources: SourceCache, loaded: dict[Path, ast.Module],
-          stack: tuple[Path, ...], span: Span | None) -> None:
+          stack: tuple[Path, ...], span: Span | None, roots: ImportRoots) -> None:
     key = path.resolve()
     if key in stack:
         chain = " -> ".join(p.name for p in (*stack[stack.index(key):], key))
@@ -315,5 +318,6 @@ def _load(path: Path, sources: SourceCache, loaded: dict[Path, ast.Module],
     module = parse_text(read_source(path, sources, span), str(path))
     for item in module.items:
         if isinstance(item, ast.Import):
-            _load(path.parent / item.path, sources, loaded, (*stack, key), item.span)
+            found = locate_import(item.path, path, roots, item.span)
+            _load(found, sources, loaded, (*stack, key), item.span, roots)
     loaded[key] = module

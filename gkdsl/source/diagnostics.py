@@ -11,7 +11,6 @@ from __future__ import annotations
 import sys
 from dataclasses import dataclass
 from enum import StrEnum
-from pathlib import Path
 
 from gkdsl.source.span import Span
 
@@ -205,47 +204,84 @@ def error(code: str, message: str, span: Span | None = None, *notes: str) -> GkE
 
 
 class SourceCache:
-    """Source texts by file name, so that carets can be drawn under any span."""
+    """The texts of the files gkdsl parsed as specs, so that carets can be drawn under
+    any span.
+
+    Only files added here are ever quoted: a span may name any file (a PNML file's
+    gkdsl origin block names one), and quoting what it names would print a line
+    of a file the user never gave as a spec (in CI: /proc/self/environ).
+    """
 
     def __init__(self) -> None:
-        self._texts: dict[str, str] = {}
+        self._lines: dict[str, list[str]] = {}
 
     def add(self, name: str, text: str) -> None:
-        self._texts[name] = text
-
-    def line(self, name: str, number: int) -> str | None:
-        text = self._texts.get(name)
-        if text is None:
-            try:
-                text = Path(name).read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError):
-                return None
-            self._texts[name] = text
+        # Split once per file, not once per diagnostic: 20,000 warnings stay linear.
         # Only \n ends a line, as for the parser: splitlines() would also break at
         # form feeds and U+2028 and show the wrong line.
-        lines = text.split("\n")
-        return lines[number - 1].rstrip("\r") if 0 < number <= len(lines) else None
+        self._lines[name] = text.split("\n")
+
+    def names(self) -> tuple[str, ...]:
+        return tuple(self._lines)
+
+    def end(self, name: str) -> Span | None:
+        """Just past the last text of a file (line 1, column 1 when it is blank): where a
+        missing declaration would go."""
+        lines = self._lines.get(name)
+        if lines is None:
+            return None
+        number = next((i for i in range(len(lines), 0, -1) if lines[i - 1].strip()), 1)
+        return Span.point(name, number, len(lines[number - 1].rstrip()) + 1)
+
+    def line(self, name: str, number: int) -> str | None:
+        lines = self._lines.get(name)
+        if lines is None or not 0 < number <= len(lines):
+            return None
+        return lines[number - 1].rstrip("\r")
+
+
+def _visible(c: str) -> str:
+    """A character as it may reach a terminal: control characters (ESC, NUL, DEL,
+    the C1 set, bidi overrides) escaped, so a spec cannot drive the terminal."""
+    if c == "\t":
+        return " "
+    if c.isprintable():
+        return c
+    return f"\\x{ord(c):02x}" if ord(c) < 256 else f"\\u{ord(c):04x}"
+
+
+def visible(text: str) -> str:
+    """``text`` with every control character escaped (tabs shown as one space)."""
+    return "".join(_visible(c) for c in text)
 
 
 def render(diagnostic: Diagnostic, sources: SourceCache) -> str:
     """``file:line:col: severity[code]: message``, the line, and carets under the span."""
-    head = f"{diagnostic.severity.value}[{diagnostic.code}]: {diagnostic.message}"
+    head = f"{diagnostic.severity.value}[{diagnostic.code}]: {visible(diagnostic.message)}"
     out: list[str] = []
     span = diagnostic.span
     if span is None:
         out.append(f"gkdsl: {head}")
     else:
-        out.append(f"{span.file}:{span.line}:{span.column}: {head}")
+        out.append(f"{visible(span.file)}:{span.line}:{span.column}: {head}")
         text = sources.line(span.file, span.line)
         if text is not None:
-            expanded = text.expandtabs(1)
-            end = span.end_column if span.end_line == span.line else len(expanded) + 1
-            width = max(1, min(end, len(expanded) + 1) - span.column)
-            gutter = f"{span.line:>4} | "
-            out.append(f"{gutter}{expanded}")
-            out.append(" " * (len(gutter) + span.column - 1) + "^" * width)
-    out.extend(f"  note: {n}" for n in diagnostic.notes)
+            out.extend(_quoted(text, span))
+    out.extend(f"  note: {visible(n)}" for n in diagnostic.notes)
     return "\n".join(out)
+
+
+def _quoted(text: str, span: Span) -> list[str]:
+    """The source line, escaped, and carets under the span's characters (an escaped
+    character is as wide as its escape)."""
+    shown = [_visible(c) for c in text]
+    end = span.end_column if span.end_line == span.line else len(shown) + 1
+    first = min(max(span.column, 1), len(shown) + 1)
+    last = max(first + 1, min(end, len(shown) + 1))
+    before = sum(len(s) for s in shown[:first - 1])
+    width = max(1, sum(len(s) for s in shown[first - 1:last - 1]))
+    gutter = f"{span.line:>4} | "
+    return [f"{gutter}{''.join(shown)}", " " * (len(gutter) + before) + "^" * width]
 
 
 def emit(diagnostics: tuple[Diagnostic, ...] | list[Diagnostic], sources: SourceCache) -> None:

@@ -56,19 +56,32 @@ def weights_at(options: Mapping[str, float], swept: str, w: float,
     return {swept: w, **fixed, **shares}
 
 
+# Each point is a full exact analysis (and a simulation): a thousand is already
+# hours for a large net, and `0:1:1e-9` must not try to build a billion.
+MAX_POINTS = 1000
+
+
 def parse_range(text: str) -> tuple[float, ...]:
     """'start:stop:step' (inclusive of stop) or a comma-separated list of weights."""
     try:
         if ":" in text:
             start, stop, step = (float(x) for x in text.split(":"))
-            if step <= 0 or stop < start:
+            if not (step > 0 and math.isfinite(step) and start <= stop):
                 raise ValueError
-            count = int(math.floor((stop - start) / step + 1e-9)) + 1
+            span = (stop - start) / step
+            if not span < MAX_POINTS:  # also catches NaN and inf
+                raise OverflowError
+            count = int(math.floor(span + 1e-9)) + 1
             values = tuple(round(start + i * step, 12) for i in range(count))
         else:
             values = tuple(float(x) for x in text.split(","))
+    except OverflowError:
+        raise ValueError(f"'{text}' has more than {MAX_POINTS:,} points; use a larger "
+                         "step") from None
     except ValueError:
         raise ValueError(f"'{text}' is not start:stop:step nor a list of weights") from None
+    if len(values) > MAX_POINTS:
+        raise ValueError(f"'{text}' has more than {MAX_POINTS:,} points")
     if not values or any(not (0.0 <= v <= 1.0) for v in values):
         raise ValueError(f"weights must lie in [0, 1], got '{text}'")
     return values
