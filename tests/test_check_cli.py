@@ -150,7 +150,7 @@ def test_a_missing_target_is_pointed_at_on_the_command_line() -> None:
     result = run_gkdsl("check", "nothere.pnml")
     assert result.returncode == 2
     lines = result.stderr.splitlines()
-    assert lines[0].startswith("<command line>:1:13: error[GK001]: cannot read 'nothere.pnml'")
+    assert lines[0].startswith("<command line>:1:13: error[GK001]: no such file: nothere.pnml")
     assert lines[1].endswith("gkdsl check nothere.pnml")
     assert lines[2].strip() == "^" * len("nothere.pnml")
 

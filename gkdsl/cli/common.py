@@ -72,6 +72,9 @@ def argument_span(message: str, args: Sequence[str], culprit: str | None = None
         if index is not None:
             return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + max(len(culprit), 1))
         fragments = [culprit]
+    elif "''" in message and "" in args:  # an empty argument: a caret where it stands
+        index = max(i for i, a in enumerate(args) if a == "")
+        return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + 1)
     else:
         quoted = [i for i, a in enumerate(args) if a and f"'{a}'" in message]
         if quoted:
@@ -94,18 +97,20 @@ def argument_span(message: str, args: Sequence[str], culprit: str | None = None
 def span_of_argument(index: int) -> Span:
     """The whole of argument ``index`` of this run."""
     column = _argument_starts(Parser.argv)[index]
-    return Span(COMMAND_LINE, 1, column, 1, column + len(Parser.argv[index]))
+    return Span(COMMAND_LINE, 1, column, 1, column + max(len(Parser.argv[index]), 1))
 
 
 def argv_span(text: str) -> Span | None:
     """Where ``text`` stands on the command line (its last occurrence), for carets."""
+    if not text.strip() and text in argv():  # an empty (or blank) argument of its own
+        return span_of_argument(max(i for i, a in enumerate(argv()) if a == text))
     line = " ".join(["gkdsl", *argv()])
     col = line.rfind(text) + 1
     return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if text and col > 0 else None
 
 
 def cli_error(message: str, culprit: str | None = None, code: str = "GK004") -> Diagnostic:
-    return Diagnostic(code, message, argv_span(culprit) if culprit else None)
+    return Diagnostic(code, message, argv_span(culprit) if culprit is not None else None)
 
 
 # Codes whose unplaced diagnostics are about something named on the command line
@@ -152,7 +157,8 @@ def seed(text: str) -> int:
     except ValueError:
         raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
     if not 0 <= value < 2**63:
-        raise argparse.ArgumentTypeError(f"a seed must be between 0 and 2**63 - 1, got {text}")
+        raise argparse.ArgumentTypeError(f"a seed must be between 0 and 2**63 - 1, "
+                                         f"got '{text}'")
     return value
 
 
