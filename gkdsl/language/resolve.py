@@ -8,6 +8,7 @@ are reported together; warnings are returned beside the spec.
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
@@ -400,12 +401,57 @@ def called_actions(steps: Iterable[ir.Step]) -> Iterator[ir.RunAction]:
     return (s for s in ir.walk(steps) if isinstance(s, ir.RunAction))
 
 
+def _components(calls: dict[str, list[str]]) -> dict[str, int]:
+    """Tarjan's strongly connected components of the call graph, without recursion
+    (a chain of calls thousands deep is valid input to measure)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    component: dict[str, int] = {}
+    stack: list[str] = []
+    for start in calls:
+        if start in index:
+            continue
+        work = [(start, 0)]
+        while work:
+            name, i = work.pop()
+            if i == 0:
+                index[name] = low[name] = len(index)
+                stack.append(name)
+            if i < len(calls[name]):
+                work.append((name, i + 1))
+                callee = calls[name][i]
+                if callee not in index:
+                    work.append((callee, 0))
+                elif callee not in component:
+                    low[name] = min(low[name], index[callee])
+                continue
+            if low[name] == index[name]:
+                while True:
+                    member = stack.pop()
+                    component[member] = index[name]
+                    if member == name:
+                        break
+            if work:
+                parent = work[-1][0]
+                low[parent] = min(low[parent], low[name])
+    return component
+
+
 def _recursion(scope: _Scope, tasks: tuple[ir.Task, ...]) -> None:
     by_name = {t.name: t for t in tasks}
     reported: set[str] = set()
+    calls = {t.name: [c.task for c in _called_tasks(t.body) if c.task in by_name]
+             for t in tasks}
+    component = _components(calls)
+    sizes = Counter(component.values())
+    cyclic = {n for n in calls if n in calls[n] or sizes[component[n]] > 1}
+    if not cyclic:  # the usual case, and every deep or wide chain: nothing to report
+        return
 
     def visit(name: str, path: tuple[str, ...]) -> None:
         for call in _called_tasks(by_name[name].body):
+            if call.task in by_name and component[call.task] != component[name]:
+                continue  # a call out of the component cannot lead back onto the path
             if call.task in path or call.task == name:
                 cycle = (*path[path.index(call.task):], name, call.task) if call.task in path \
                     else (name, call.task)
@@ -417,7 +463,8 @@ def _recursion(scope: _Scope, tasks: tuple[ir.Task, ...]) -> None:
                 visit(call.task, (*path, name))
 
     for t in tasks:
-        visit(t.name, ())
+        if t.name in cyclic:
+            visit(t.name, ())
 
 
 # -- the whole spec -----------------------------------------------------------
