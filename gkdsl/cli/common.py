@@ -283,8 +283,7 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
         raise GkError(cli_error("--root applies to .gk specs, not to PNML files", "--root"))
     if constants:
         raise GkError(cli_error("--set applies to .gk specs, not to PNML files", "--set"))
-    read_target(target, sources)
-    return read_pnml(target), target
+    return read_pnml(target, read_target(target, sources)), target
 
 
 def read_target(target: Path, sources: SourceCache) -> bytes:

@@ -37,6 +37,7 @@ from gkdsl.cli.common import (
     seed,
 )
 from gkdsl.cli.output import dumps as strict_json
+from gkdsl.language.resolve import MAX_NUMBER
 from gkdsl.source.diagnostics import GkError, SourceCache
 
 
@@ -177,9 +178,9 @@ def _with_rewards(unit: object, texts: list[str]) -> object:
             value = float(value_text)
         except ValueError:
             value = math.nan
-        if not sep or not math.isfinite(value) or value == 0:
+        if not sep or not math.isfinite(value) or value == 0 or abs(value) > MAX_NUMBER:
             raise GkError(cli_error(f"--reward takes 'VALUE when CONDITION' with a nonzero "
-                                    f"number, got '{text}'", text))
+                                    f"number up to {MAX_NUMBER:g}, got '{text}'", text))
         literals = []
         for part in (p.strip() for p in cond_text.split(",")):
             name = part.removeprefix("not ").strip()

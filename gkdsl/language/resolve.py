@@ -96,6 +96,12 @@ def _declare_names(scope: _Scope, items: Iterable[ast.Item]) -> None:
 
 
 # -- numbers ------------------------------------------------------------------
+# Rates, weights and rewards are summed and multiplied (exit rates, normalised
+# weights, discounted returns): two of 1e308 already overflow to inf and make
+# every probability NaN. Past this they are refused where they are written.
+MAX_NUMBER = 1e100
+
+
 def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = ()) -> ir.Number:
     """A positive finite number, from a literal or a constant."""
     if value.is_name:
@@ -126,6 +132,10 @@ def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = 
         return ir.Number(1.0, value.span)
     if number <= 0:
         scope.err("GK301", f"{what} must be a positive number, got {value.text}", value.span)
+        return ir.Number(1.0, value.span)
+    if number > MAX_NUMBER:
+        scope.err("GK301", f"{what} {value.text} is too large: gkdsl takes numbers up to "
+                  f"{MAX_NUMBER:g} (sums of larger ones overflow)", value.span)
         return ir.Number(1.0, value.span)
     return ir.Number(number, value.span)
 
@@ -568,9 +578,9 @@ def _check_overrides(scope: _Scope, constants: Sequence[tuple[str, float]]) -> N
         elif not isinstance(decl, ast.Const):
             scope.err("GK103", f"--set {name}: '{name}' is a {scope.kind_of(name)}, not a "
                       "constant", None)
-        elif not (math.isfinite(value) and value > 0):
-            scope.err("GK301", f"--set {name}: a rate or weight must be a positive number, "
-                      f"got {value:g}", None)
+        elif not (math.isfinite(value) and 0 < value <= MAX_NUMBER):
+            scope.err("GK301", f"--set {name}: a rate or weight must be a positive number "
+                      f"up to {MAX_NUMBER:g}, got {value:g}", None)
 
 
 def _root(scope: _Scope, main: ast.Module, root_given: bool

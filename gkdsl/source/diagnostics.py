@@ -278,10 +278,22 @@ def _quoted(text: str, span: Span) -> list[str]:
     end = span.end_column if span.end_line == span.line else len(shown) + 1
     first = min(max(span.column, 1), len(shown) + 1)
     last = max(first + 1, min(end, len(shown) + 1))
-    before = sum(len(s) for s in shown[:first - 1])
-    width = max(1, sum(len(s) for s in shown[first - 1:last - 1]))
+    # A line of 100,000 characters (a generated file, a hostile number) is shown as a
+    # window around the span, so one diagnostic stays one screen.
+    long = len(shown) > _LONG_LINE
+    low = max(0, first - 1 - _CONTEXT) if long else 0
+    high = min(len(shown), max(last - 1, first) + _CONTEXT) if long else len(shown)
+    head = "..." if low > 0 else ""
+    tail = "..." if high < len(shown) else ""
+    before = len(head) + sum(len(s) for s in shown[low:first - 1])
+    width = max(1, min(sum(len(s) for s in shown[first - 1:last - 1]), _LONG_LINE))
     gutter = f"{span.line:>4} | "
-    return [f"{gutter}{''.join(shown)}", " " * (len(gutter) + before) + "^" * width]
+    return [f"{gutter}{head}{''.join(shown[low:high])}{tail}",
+            " " * (len(gutter) + before) + "^" * width]
+
+
+_LONG_LINE = 1000  # longer quoted lines are cut to a window around the span,
+_CONTEXT = 200  # of this many characters on each side
 
 
 def emit(diagnostics: tuple[Diagnostic, ...] | list[Diagnostic], sources: SourceCache) -> None:

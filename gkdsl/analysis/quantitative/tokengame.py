@@ -98,6 +98,11 @@ def _check_arguments(
         raise error("GK004", f"confidence must lie strictly between 0 and 1, got {confidence}")
 
 
+# Token counts stay below 2**62 (as in the explorer and the PNML reader), so that
+# adding one firing's change to a count can never wrap an int64.
+_TOKEN_CEILING = 2**62
+
+
 class _Game:
     """The net as dense arrays, and enabledness for many markings at once."""
 
@@ -251,7 +256,14 @@ def _accumulate(
 def _fire(
     game: _Game, state: _Runs, runs: np.ndarray, chosen: np.ndarray, counted: np.ndarray
 ) -> None:
-    state.marking[runs] += game.change[chosen]
+    after = state.marking[runs] + game.change[chosen]  # both below 2**62: no wrap here
+    if int(after.max(initial=0)) >= _TOKEN_CEILING:
+        place = game.net.places[int(np.argmax(after.max(axis=0)))]
+        raise error("GK503", f"simulation stopped: place '{place.label}' would hold "
+                    f"{_TOKEN_CEILING:,} tokens or more (int64 counts would wrap); the net "
+                    "is unbounded or its weights are too large", place.origin.span
+                    if place.origin is not None else None)
+    state.marking[runs] = after
     state.fired[runs[counted], chosen[counted]] += 1
     state.reached[runs] |= game.holds(state.marking[runs])
     state.firings += int(runs.size)

@@ -18,6 +18,7 @@ from gkdsl.net.pnml.values import (
     node_id_of,
     position_of,
     rate_of,
+    within_capacity,
 )
 from gkdsl.net.pnml.xmltree import Element
 from gkdsl.source.span import Span
@@ -47,16 +48,23 @@ def read_iso(net: Element, file: str) -> Net:
         raise bad(f"net type '{net_type}' is not supported: gkdsl reads P/T nets", net)
     draft = Draft()
     ids = Ids()
-    _read_iso_page(net, draft, ids)
+    _read_iso_page(net, draft, ids, 0)
     name = _iso_text(net, "name")
     return draft.net(name[0] if name and name[0] else node_id_of(net), "iso", file)
 
 
-def _read_iso_page(page: Element, draft: Draft, ids: Ids) -> None:
+# Pages are read by recursion; no tool nests them more than a few levels, and a
+# file nesting thousands would otherwise end in Python's recursion limit.
+MAX_PAGE_DEPTH = 64
+
+
+def _read_iso_page(page: Element, draft: Draft, ids: Ids, depth: int) -> None:
     """Places, transitions and arcs of a net or page, nested pages in document order."""
     for node in page.children:
         if node.tag == "page":
-            _read_iso_page(node, draft, ids)
+            if depth >= MAX_PAGE_DEPTH:
+                raise bad(f"pages nested more than {MAX_PAGE_DEPTH} deep", node)
+            _read_iso_page(node, draft, ids, depth + 1)
         elif node.tag == "place":
             draft.places.append(_iso_place(node, ids.claim(node)))
         elif node.tag == "transition":
@@ -126,6 +134,7 @@ def _iso_place(node: Element, node_id: str) -> Place:
     capacity = (
         natural(capacity_element.text, capacity_element, "capacity") if capacity_element else 0
     )
+    within_capacity(initial, capacity, marking[1] if marking else node)
     return Place(
         id=node_id,
         label=_label(node, node_id, extra),

@@ -14,6 +14,7 @@ from pathlib import Path
 from gkdsl.net.model import Kind, Net, Place, Server, Transition
 from gkdsl.net.pnml.draft import Draft, Ids
 from gkdsl.net.pnml.values import (
+    MAX_COUNT,
     NUM,
     NUMBER,
     arc_ends,
@@ -22,6 +23,8 @@ from gkdsl.net.pnml.values import (
     natural,
     position_of,
     rate_of,
+    shown,
+    within_capacity,
 )
 from gkdsl.net.pnml.xmltree import Element
 
@@ -82,6 +85,9 @@ class _TokenCounts:
             value = natural(number, element, what)
             if token == self._black:
                 total += value
+                if total > MAX_COUNT:
+                    raise bad(f"{what} '{shown(text)}' is too large: gkdsl counts up to "
+                              "2**62 - 1", element)
             elif value and token in self._declared:
                 raise bad(
                     f"{what} uses token class '{token}': coloured nets are not supported", element
@@ -128,12 +134,15 @@ def _pipe_place(node: Element, node_id: str, tokens: _TokenCounts) -> Place:
     name = _pipe_value(node, "name")
     marking = _pipe_value(node, "initialMarking")
     capacity = _pipe_value(node, "capacity")
+    initial = tokens.count(marking[0], marking[1], "initial marking") if marking else 0
+    limit = natural(capacity[0], capacity[1], "capacity") if capacity else 0
+    within_capacity(initial, limit, marking[1] if marking else node)
     return Place(
         id=node_id,
         label=name[0] if name and name[0] else node_id,
-        initial=tokens.count(marking[0], marking[1], "initial marking") if marking else 0,
+        initial=initial,
         position=position_of(node),
-        capacity=natural(capacity[0], capacity[1], "capacity") if capacity else 0,
+        capacity=limit,
     )
 
 

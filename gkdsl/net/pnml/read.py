@@ -13,16 +13,18 @@ from gkdsl.net.pnml.iso import ISO_NAMESPACE, read_iso
 from gkdsl.net.pnml.pipe import read_pipe
 from gkdsl.net.pnml.values import bad
 from gkdsl.net.pnml.xmltree import Element, parse_xml
-from gkdsl.source.diagnostics import error
+from gkdsl.source.files import MAX_PNML_BYTES, read_capped
 
 
-def read_pnml(path: str | Path) -> Net:
-    """Read an ISO 15909-2 P/T net or a PIPE file; GK001 if unreadable, GK502 if bad."""
+def read_pnml(path: str | Path, data: bytes | None = None) -> Net:
+    """Read an ISO 15909-2 P/T net or a PIPE file; GK001 if unreadable, GK502 if bad.
+
+    ``data``: the file's bytes when the caller has read them already. Otherwise
+    the file is read as untrusted input: a regular file of bounded size, never
+    a FIFO or a device (gkdsl.source.files)."""
     file = str(path)
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise error("GK001", f"cannot read '{file}': {exc.strerror or exc}") from None
+    if data is None:
+        data = read_capped(Path(path), MAX_PNML_BYTES, what="PNML file")
     root = parse_xml(data, file)
     if root.tag != "pnml":
         raise bad(f"root element is <{root.tag}>, not <pnml>: this is not a PNML file", root)

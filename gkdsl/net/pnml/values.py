@@ -19,6 +19,20 @@ NUM = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
 NUMBER = re.compile(rf"[+-]?{NUM}")
 
 
+# Counts (markings, capacities, arc weights, priorities) stay below 2**62, the
+# explorer's token ceiling, so that int64 arithmetic on them (sums, deltas, the
+# token game's counts) cannot wrap; larger ones are refused where they are written.
+MAX_COUNT = 2**62 - 1
+# Rates and weights are summed and multiplied: past this a few of them overflow a
+# float to infinity (1e308 + 1e308), and every probability becomes NaN.
+MAX_RATE = 1e100
+
+
+def shown(text: str) -> str:
+    """A value as a message quotes it: a 100,000-digit number is cut."""
+    return text if len(text) <= 40 else f"{text[:20]}...{text[-10:]} ({len(text):,} characters)"
+
+
 def bad(message: str, element: Element) -> GkError:
     return error("GK502", message, element.span)
 
@@ -26,9 +40,14 @@ def bad(message: str, element: Element) -> GkError:
 def natural(text: str, element: Element, what: str, *, positive: bool = False) -> int:
     """A non-negative (or, with ``positive``, strictly positive) integer."""
     if _NATURAL.fullmatch(text) is None:
-        if _INTEGER.fullmatch(text) is not None and int(text) < 0:
-            raise bad(f"{what} is negative: '{text}'", element)
-        raise bad(f"{what} is not an integer: '{text}'", element)
+        if _INTEGER.fullmatch(text) is not None and text.startswith("-") and text.strip("-0"):
+            raise bad(f"{what} is negative: '{shown(text)}'", element)
+        raise bad(f"{what} is not an integer: '{shown(text)}'", element)
+    # Decide by length first: int() of a 100,000-digit string is slow, and refused
+    # by Python's own digit limit.
+    if len(text.lstrip("0")) > len(str(MAX_COUNT)) or int(text) > MAX_COUNT:
+        raise bad(f"{what} {shown(text)} is too large: gkdsl counts up to 2**62 - 1",
+                  element)
     value = int(text)
     if positive and value == 0:
         raise bad(f"{what} must be at least 1, not 0", element)
@@ -37,11 +56,22 @@ def natural(text: str, element: Element, what: str, *, positive: bool = False) -
 
 def rate_of(text: str, element: Element, what: str) -> float:
     if NUMBER.fullmatch(text) is None:
-        raise bad(f"{what} is not a number: '{text}'", element)
+        raise bad(f"{what} is not a number: '{shown(text)}'", element)
     value = float(text)
-    if not math.isfinite(value) or value <= 0:
-        raise bad(f"{what} must be a positive number, not '{text}'", element)
+    if math.isnan(value) or value <= 0:
+        raise bad(f"{what} must be a positive number, not '{shown(text)}'", element)
+    if value > MAX_RATE:  # inf too: a decimal beyond 1.8e308 reads as inf
+        raise bad(f"{what} {shown(text)} is too large: gkdsl takes rates and weights up to "
+                  f"{MAX_RATE:g}", element)
     return value
+
+
+def within_capacity(initial: int, capacity: int, element: Element) -> None:
+    """A place may not start above its capacity (0: unlimited): no marking of such a
+    net respects the capacity, so every answer about it would be about another net."""
+    if 0 < capacity < initial:
+        raise bad(f"initial marking {initial:,} is above the place's capacity {capacity:,}",
+                  element)
 
 
 def boolean(text: str, element: Element, what: str) -> bool:
