@@ -66,3 +66,31 @@ def _integral(values: np.ndarray) -> list[int] | None:
     if scale > 1 << 40:
         return None
     return [int(f * scale) for f in fractions]
+
+
+def repeated_firings(net: Net, plain: bool) -> tuple[int, str] | None:
+    """A proved lower bound on the reachable markings, and the transition that shows it.
+
+    Firing one transition t again and again from the initial marking reaches
+    M0 + i * C[t] for i = 0..k, all different when C[t] != 0, where k is how
+    often t stays enabled. With tokens near 2**62 that is astronomically many
+    markings, known before exploring a single one. The argument needs t's
+    enabling to depend on its inputs alone: no inhibitor arcs, no capacities, and
+    (unless ``plain``, the P/T semantics) no immediate transitions to preempt it.
+    Returns None when no transition gives a finite bound above 1.
+    """
+    if net.inhibit.any() or any(p.capacity for p in net.places):
+        return None
+    if not plain and any(t.immediate for t in net.transitions):
+        return None
+    m0 = [int(p.initial) for p in net.places]
+    best: tuple[int, str] | None = None
+    for i, t in enumerate(net.transitions):
+        pre = [int(v) for v in net.pre[i]]
+        change = [int(v) for v in net.incidence[i]]
+        if any(c < 0 for c in change) and all(m >= w for m, w in zip(m0, pre, strict=True)):
+            # enabled at M0 + j*C while M0[p] + j*C[p] >= pre[p] for every p with C[p] < 0
+            k = min((m - w) // -c + 1 for m, w, c in zip(m0, pre, change, strict=True) if c < 0)
+            if best is None or k + 1 > best[0]:
+                best = (k + 1, t.label)
+    return best

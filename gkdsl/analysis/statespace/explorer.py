@@ -17,7 +17,7 @@ from collections.abc import Callable
 import numpy as np
 
 from gkdsl.analysis.graph import ReachabilityGraph, Semantics
-from gkdsl.analysis.statespace.bounds import place_bounds
+from gkdsl.analysis.statespace.bounds import place_bounds, repeated_firings
 from gkdsl.analysis.statespace.index import EMPTY, Index, bits_for, hash_rows
 from gkdsl.analysis.statespace.kernel import build_kernel, enabled_in, enabling_tests, fired_pairs
 from gkdsl.analysis.statespace.packing import (
@@ -333,4 +333,16 @@ def build_graph(
     if max_states < 1:
         raise _limit(max_states, 1, 0)
     _validate(net)
+    _too_many_at_once(net, semantics, max_states)
     return Explorer(net, semantics, max_states, progress).run()
+
+
+def _too_many_at_once(net: Net, semantics: Semantics, max_states: int) -> None:
+    """GK503 before exploring when the net provably has more markings than the limit
+    (tokens near 2**62 would otherwise be explored a few thousand a second)."""
+    shown = repeated_firings(net, semantics is Semantics.PT)
+    if shown is not None and shown[0] > max_states:
+        count, label = shown
+        raise error("GK503", f"state-space limit reached before exploring: firing "
+                    f"'{label}' again and again from the initial marking already reaches "
+                    f"{count:,} markings, more than the limit of {max_states:,}")
