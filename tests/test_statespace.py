@@ -263,8 +263,19 @@ def test_gk505_shows_the_prefix_and_the_pumping_loop() -> None:
     assert [n.split("'")[1] for n in fired] == ["start", "work", "rest"]
 
 
-def test_unbounded_with_inhibitors_stops_at_the_limit() -> None:
+def test_unbounded_with_inhibitors_is_proved_when_the_tested_place_is_unchanged() -> None:
+    """t pumps p while q, which inhibits t, stays empty: repeating t meets the same
+    inhibitor test each time, so the covering is a proof (it used to run to the limit)."""
     net = _net({"p": 0, "q": 0}, [_exp("t")], [("t", "p", 1)], [("q", "t", 1)])
+    with pytest.raises(GkError) as excinfo:
+        build_graph(net, max_states=1000)
+    assert _code(excinfo) == "GK505"
+
+
+def test_unbounded_with_an_inhibitor_on_the_growing_place_stops_at_the_limit() -> None:
+    """s is inhibited by p, the place that grows: covering proves nothing there."""
+    net = _net({"p": 0, "q": 0}, [_exp("t"), _exp("s")], [("t", "p", 1), ("s", "q", 1)],
+               [("q", "t", 1), ("p", "s", 1)])
     with pytest.raises(GkError) as excinfo:
         build_graph(net, max_states=1000)
     assert _code(excinfo) == "GK503"

@@ -28,7 +28,11 @@ from gkdsl.analysis.statespace.packing import (
     too_many_tokens,
 )
 from gkdsl.analysis.statespace.timing import select_firings, timing_of
-from gkdsl.analysis.statespace.unbounded import find_pumping, pumping_error
+from gkdsl.analysis.statespace.unbounded import (
+    find_pumping,
+    pumping_error,
+    sensitive_places,
+)
 from gkdsl.net.model import Net
 from gkdsl.source.diagnostics import GkError, error
 
@@ -85,12 +89,11 @@ class Explorer:
         self.edges = 0
         self.expanded = 0
         self.footprint = 0
-        # Covering an ancestor proves unboundedness only if more tokens never disable.
-        self.monotone = (
-            self.bounds is None
-            and not self.tests.upper.any()
-            and not (semantics is Semantics.GSPN and self.timing.immediate.any())
-        )
+        # Covering an ancestor proves unboundedness if the path between them can be
+        # repeated: it must leave alone every place an inhibitor arc, a capacity or
+        # the immediate-first rule tests (unbounded.py says why).
+        self.monotone = self.bounds is None
+        self.sensitive = sensitive_places(net, semantics is Semantics.GSPN)
         m0 = self._initial()
         # Lanes start as wide as the fullest initial place (tokens tend to move between
         # places rather than multiply) and widen on demand, never beyond the proven bound.
@@ -230,7 +233,11 @@ class Explorer:
     def _check_pumping(self, lo: int, mine: np.ndarray) -> None:
         """GK505 if a new marking covers one on its tree path (then the path pumps)."""
         layout, store = self.kernel.layout, self.store.data
-        pair = find_pumping(layout, store, self.parent.data, lo, mine)
+        fixed = None
+        if self.sensitive.any():
+            full = np.where(self.sensitive, layout.lane_max, 0)[None, :]
+            fixed = layout.pack(full)[0]
+        pair = find_pumping(layout, store, self.parent.data, lo, mine, fixed)
         if pair is not None:
             parent, via = self.parent.data[: self.n], self.parent_t.data[: self.n]
             raise pumping_error(self.net, layout, store, parent, via, pair)

@@ -1,8 +1,12 @@
 """Unboundedness: a new marking covering an ancestor on its tree path, and the GK505 it raises.
 
-Where firing is monotone (no inhibitor arcs, no capacities, no immediate-first
-rule) and no place bound is proved, a marking that covers an ancestor on its BFS
-tree path proves the net unbounded: the path between them pumps tokens.
+Where no place bound is proved, a marking that covers an ancestor on its BFS
+tree path proves the net unbounded when the path between them can be repeated:
+always if firing is monotone, and with inhibitor arcs, capacities or the
+immediate-first rule when the path leaves unchanged every place those test (the
+places with an inhibitor arc or a capacity, and the inputs of immediate
+transitions): then each firing of the repeated path meets the same tests as the
+first time, with more tokens only where nothing tests for fewer.
 """
 
 from __future__ import annotations
@@ -18,8 +22,26 @@ from gkdsl.source.diagnostics import GkError, error
 _NARROW = 64  # below this many new states, check covering path by path
 
 
+def sensitive_places(net: Net, immediate_first: bool) -> np.ndarray:
+    """(P,) bool: places whose count a pumping path must leave unchanged."""
+    places = np.asarray(net.inhibit.any(axis=0), dtype=bool) if net.transitions else \
+        np.zeros(len(net.places), dtype=bool)
+    places |= np.array([p.capacity > 0 for p in net.places], dtype=bool)
+    immediate = np.array([t.immediate for t in net.transitions], dtype=bool)
+    if immediate_first and immediate.any():
+        places |= np.asarray(net.pre[immediate].any(axis=0), dtype=bool)
+    return places
+
+
+def _unchanged(mine: np.ndarray, theirs: np.ndarray, fixed: np.ndarray | None) -> np.ndarray:
+    if fixed is None:
+        return np.ones(mine.shape[0], dtype=bool)
+    return np.asarray(~((mine ^ theirs) & fixed[None, :]).any(axis=1), dtype=bool)
+
+
 def find_pumping(
-    layout: Layout, store: np.ndarray, parent: np.ndarray, lo: int, mine: np.ndarray
+    layout: Layout, store: np.ndarray, parent: np.ndarray, lo: int, mine: np.ndarray,
+    fixed: np.ndarray | None = None,
 ) -> tuple[int, int] | None:
     """A (state, ancestor) pair where new state ``lo + i`` (packed ``mine[i]``) covers an
     ancestor on its tree path, or None. Then the path between them pumps.
@@ -31,14 +53,15 @@ def find_pumping(
     """
     if mine.shape[0] < _NARROW:
         for i in range(mine.shape[0]):
-            found = _on_path(layout, store, parent, lo + i, mine[i : i + 1])
+            found = _on_path(layout, store, parent, lo + i, mine[i : i + 1], fixed)
             if found is not None:
                 return found
         return None
     who = np.arange(mine.shape[0])
     anc = parent[lo : lo + mine.shape[0]].astype(np.int64)
     while who.size:
-        above = layout.covers(np.take(mine, who, axis=0), np.take(store, anc, axis=0))
+        rows, theirs = np.take(mine, who, axis=0), np.take(store, anc, axis=0)
+        above = layout.covers(rows, theirs) & _unchanged(rows, theirs, fixed)
         if above.any():
             i = int(np.argmax(above))
             return lo + int(who[i]), int(anc[i])
@@ -49,7 +72,8 @@ def find_pumping(
 
 
 def _on_path(
-    layout: Layout, store: np.ndarray, parent: np.ndarray, state: int, mine: np.ndarray
+    layout: Layout, store: np.ndarray, parent: np.ndarray, state: int, mine: np.ndarray,
+    fixed: np.ndarray | None,
 ) -> tuple[int, int] | None:
     path: list[int] = []
     a = int(parent[state])
@@ -57,7 +81,8 @@ def _on_path(
         path.append(a)
         a = int(parent[a])
     theirs = np.take(store, path, axis=0)
-    above = layout.covers(np.broadcast_to(mine, theirs.shape), theirs)
+    rows = np.broadcast_to(mine, theirs.shape)
+    above = layout.covers(rows, theirs) & _unchanged(rows, theirs, fixed)
     if above.any():
         return state, path[int(np.argmax(above))]
     return None
