@@ -13,6 +13,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from gkdsl.language import ast, ir
+from gkdsl.language.calls import components
 from gkdsl.source.diagnostics import Diagnostic, GkError
 from gkdsl.source.span import Span
 
@@ -411,48 +412,12 @@ def called_actions(steps: Iterable[ir.Step]) -> Iterator[ir.RunAction]:
     return (s for s in ir.walk(steps) if isinstance(s, ir.RunAction))
 
 
-def _components(calls: dict[str, list[str]]) -> dict[str, int]:
-    """Tarjan's strongly connected components of the call graph, without recursion
-    (a chain of calls thousands deep is valid input to measure)."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    component: dict[str, int] = {}
-    stack: list[str] = []
-    for start in calls:
-        if start in index:
-            continue
-        work = [(start, 0)]
-        while work:
-            name, i = work.pop()
-            if i == 0:
-                index[name] = low[name] = len(index)
-                stack.append(name)
-            if i < len(calls[name]):
-                work.append((name, i + 1))
-                callee = calls[name][i]
-                if callee not in index:
-                    work.append((callee, 0))
-                elif callee not in component:
-                    low[name] = min(low[name], index[callee])
-                continue
-            if low[name] == index[name]:
-                while True:
-                    member = stack.pop()
-                    component[member] = index[name]
-                    if member == name:
-                        break
-            if work:
-                parent = work[-1][0]
-                low[parent] = min(low[parent], low[name])
-    return component
-
-
 def _recursion(scope: _Scope, tasks: tuple[ir.Task, ...]) -> None:
     by_name = {t.name: t for t in tasks}
     reported: set[str] = set()
     calls = {t.name: [c.task for c in _called_tasks(t.body) if c.task in by_name]
              for t in tasks}
-    component = _components(calls)
+    component = components(calls)
     sizes = Counter(component.values())
     cyclic = {n for n in calls if n in calls[n] or sizes[component[n]] > 1}
     if not cyclic:  # the usual case, and every deep or wide chain: nothing to report

@@ -252,7 +252,7 @@ def _visible(c: str) -> str:
 
 def visible(text: str) -> str:
     """``text`` with every control character escaped (tabs shown as one space)."""
-    return "".join(_visible(c) for c in text)
+    return text if text.isprintable() else "".join(_visible(c) for c in text)
 
 
 def render(diagnostic: Diagnostic, sources: SourceCache) -> str:
@@ -274,7 +274,7 @@ def render(diagnostic: Diagnostic, sources: SourceCache) -> str:
 def _quoted(text: str, span: Span) -> list[str]:
     """The source line, escaped, and carets under the span's characters (an escaped
     character is as wide as its escape)."""
-    shown = [_visible(c) for c in text]
+    shown = list(text) if text.isprintable() else [_visible(c) for c in text]
     end = span.end_column if span.end_line == span.line else len(shown) + 1
     first = min(max(span.column, 1), len(shown) + 1)
     last = max(first + 1, min(end, len(shown) + 1))
