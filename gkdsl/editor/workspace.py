@@ -19,6 +19,7 @@ from gkdsl.language.parse import parse_text
 from gkdsl.language.resolve import resolve
 from gkdsl.language.symbols import SymbolTable, symbol_table
 from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache, error
+from gkdsl.source.files import MAX_SPEC_BYTES, read_capped
 from gkdsl.source.span import Span
 
 
@@ -92,12 +93,13 @@ class Workspace:
             return known[2]
         if path.is_dir():
             raise error("GK001", f"is a directory, not a .gk file: {path}", span)
+        # Read as any input is (gkdsl.source.files): a FIFO or a device named by an
+        # import must not hang the server, nor a huge file fill its memory.
+        data = read_capped(path, MAX_SPEC_BYTES, span, ".gk file")
         try:
-            text = path.read_text(encoding="utf-8-sig")
+            text = data.decode("utf-8-sig")
         except UnicodeDecodeError as exc:
             raise error("GK001", f"not UTF-8 text: {path} (byte {exc.start})", span) from None
-        except OSError as exc:
-            raise error("GK001", f"cannot read {path}: {exc.strerror}", span) from None
         self.reads[path] += 1
         self._disk[path] = (st.st_mtime_ns, st.st_size, text)
         return text
