@@ -8,6 +8,7 @@ use them, so that registering the commands stays cheap.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import re
 import sys
@@ -71,6 +72,9 @@ def argument_span(message: str, args: Sequence[str], culprit: str | None = None
         if index is not None:
             return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + max(len(culprit), 1))
         fragments = [culprit]
+    elif "''" in message and "" in args:  # an empty argument: a caret where it stands
+        index = max(i for i, a in enumerate(args) if a == "")
+        return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + 1)
     else:
         quoted = [i for i, a in enumerate(args) if a and f"'{a}'" in message]
         if quoted:
@@ -93,18 +97,20 @@ def argument_span(message: str, args: Sequence[str], culprit: str | None = None
 def span_of_argument(index: int) -> Span:
     """The whole of argument ``index`` of this run."""
     column = _argument_starts(Parser.argv)[index]
-    return Span(COMMAND_LINE, 1, column, 1, column + len(Parser.argv[index]))
+    return Span(COMMAND_LINE, 1, column, 1, column + max(len(Parser.argv[index]), 1))
 
 
 def argv_span(text: str) -> Span | None:
     """Where ``text`` stands on the command line (its last occurrence), for carets."""
+    if not text.strip() and text in argv():  # an empty (or blank) argument of its own
+        return span_of_argument(max(i for i, a in enumerate(argv()) if a == text))
     line = " ".join(["gkdsl", *argv()])
     col = line.rfind(text) + 1
     return Span(COMMAND_LINE, 1, col, 1, col + len(text)) if text and col > 0 else None
 
 
 def cli_error(message: str, culprit: str | None = None, code: str = "GK004") -> Diagnostic:
-    return Diagnostic(code, message, argv_span(culprit) if culprit else None)
+    return Diagnostic(code, message, argv_span(culprit) if culprit is not None else None)
 
 
 # Codes whose unplaced diagnostics are about something named on the command line
@@ -129,6 +135,30 @@ def positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be at least 1, got {text}")
+    return value
+
+
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def task_name(text: str) -> str:
+    """--root: a task's name as the grammar writes it (not empty, no path characters:
+    the name becomes part of output file names)."""
+    if not _NAME.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a task name (letters, digits "
+                                         "and _, not starting with a digit)")
+    return text
+
+
+def seed(text: str) -> int:
+    """--seed: a whole number >= 0 (numpy's generators take no negative seed)."""
+    try:
+        value = int(text.replace("_", ""))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if not 0 <= value < 2**63:
+        raise argparse.ArgumentTypeError(f"a seed must be between 0 and 2**63 - 1, "
+                                         f"got '{text}'")
     return value
 
 
@@ -192,13 +222,31 @@ def add_max_states(parser: argparse.ArgumentParser) -> None:
                         help="stop with exit 2 past this many markings (default 10,000,000)")
 
 
+def add_import_path(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--import-path", type=Path, action="append", default=[],
+                        metavar="DIR", help="a folder imports may also come from (repeatable); "
+                        "otherwise only the spec's own folder")
+
+
+def add_root(parser: argparse.ArgumentParser, text: str = "task to build instead of the "
+             "spec's root") -> None:
+    parser.add_argument("--root", type=task_name, help=text)
+
+
 def add_target_arguments(c: argparse.ArgumentParser) -> None:
-    """TARGET, --root, --max-states, --werror and --set, as analyze, simulate and sweep take."""
+    """TARGET, --root, --max-states, --werror, --set and --import-path, as analyze,
+    simulate and sweep take."""
     c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
-    c.add_argument("--root", help="task to build instead of the spec's root")
+    add_root(c)
     add_max_states(c)
     c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
     add_set_flag(c)
+    add_import_path(c)
+
+
+def inputs_of(sources: SourceCache, *paths: Path) -> list[Path]:
+    """Every file this run read (specs, their imports, the targets): never an output."""
+    return [*(Path(n) for n in sources.names() if n != COMMAND_LINE), *paths]
 
 
 # -- targets: a spec or a PNML file ---------------------------------------------
@@ -215,15 +263,15 @@ def report_warnings(warnings: Sequence[Diagnostic], sources: SourceCache, werror
 
 
 def load_net(target: Path, root: str | None, sources: SourceCache,
-             werror: bool = False, constants: Sequence[tuple[str, float]] = ()
-             ) -> tuple[Net, object]:
+             werror: bool = False, constants: Sequence[tuple[str, float]] = (),
+             search: Sequence[Path] = ()) -> tuple[Net, object]:
     """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
     from gkdsl.compile.pipeline import ANALYSE, compile_spec
     from gkdsl.net.pnml.read import read_pnml
     from gkdsl.source.diagnostics import render
 
     if target.suffix == ".gk":
-        unit = compile_spec(target, root, sources, constants, ANALYSE)
+        unit = compile_spec(target, root, sources, constants, ANALYSE, search)
         for w in unit.warnings:
             print(render(w, sources), file=sys.stderr)
         if werror and unit.warnings:
@@ -235,7 +283,19 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
         raise GkError(cli_error("--root applies to .gk specs, not to PNML files", "--root"))
     if constants:
         raise GkError(cli_error("--set applies to .gk specs, not to PNML files", "--set"))
-    return read_pnml(target), target
+    return read_pnml(target, read_target(target, sources)), target
+
+
+def read_target(target: Path, sources: SourceCache) -> bytes:
+    """A PNML target read as untrusted input (a regular file, capped; never a FIFO or a
+    device), and kept for quoting its lines in diagnostics."""
+    from gkdsl.source.files import MAX_PNML_BYTES, read_capped
+
+    data = read_capped(target, MAX_PNML_BYTES, what="PNML file")
+    # In another encoding its diagnostics are shown without the line.
+    with contextlib.suppress(UnicodeDecodeError):
+        sources.add(str(target), data.decode("utf-8"))
+    return data
 
 
 def flag_condition(net: Net, text: str) -> Condition:

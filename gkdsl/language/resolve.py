@@ -8,10 +8,12 @@ are reported together; warnings are returned beside the spec.
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from gkdsl.language import ast, ir
+from gkdsl.language.calls import components
 from gkdsl.source.diagnostics import Diagnostic, GkError
 from gkdsl.source.span import Span
 
@@ -95,6 +97,12 @@ def _declare_names(scope: _Scope, items: Iterable[ast.Item]) -> None:
 
 
 # -- numbers ------------------------------------------------------------------
+# Rates, weights and rewards are summed and multiplied (exit rates, normalised
+# weights, discounted returns): two of 1e308 already overflow to inf and make
+# every probability NaN. Past this they are refused where they are written.
+MAX_NUMBER = 1e100
+
+
 def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = ()) -> ir.Number:
     """A positive finite number, from a literal or a constant."""
     if value.is_name:
@@ -125,6 +133,10 @@ def _number(scope: _Scope, value: ast.Value, what: str, seen: tuple[str, ...] = 
         return ir.Number(1.0, value.span)
     if number <= 0:
         scope.err("GK301", f"{what} must be a positive number, got {value.text}", value.span)
+        return ir.Number(1.0, value.span)
+    if number > MAX_NUMBER:
+        scope.err("GK301", f"{what} {value.text} is too large: gkdsl takes numbers up to "
+                  f"{MAX_NUMBER:g} (sums of larger ones overflow)", value.span)
         return ir.Number(1.0, value.span)
     return ir.Number(number, value.span)
 
@@ -403,9 +415,18 @@ def called_actions(steps: Iterable[ir.Step]) -> Iterator[ir.RunAction]:
 def _recursion(scope: _Scope, tasks: tuple[ir.Task, ...]) -> None:
     by_name = {t.name: t for t in tasks}
     reported: set[str] = set()
+    calls = {t.name: [c.task for c in _called_tasks(t.body) if c.task in by_name]
+             for t in tasks}
+    component = components(calls)
+    sizes = Counter(component.values())
+    cyclic = {n for n in calls if n in calls[n] or sizes[component[n]] > 1}
+    if not cyclic:  # the usual case, and every deep or wide chain: nothing to report
+        return
 
     def visit(name: str, path: tuple[str, ...]) -> None:
         for call in _called_tasks(by_name[name].body):
+            if call.task in by_name and component[call.task] != component[name]:
+                continue  # a call out of the component cannot lead back onto the path
             if call.task in path or call.task == name:
                 cycle = (*path[path.index(call.task):], name, call.task) if call.task in path \
                     else (name, call.task)
@@ -417,7 +438,8 @@ def _recursion(scope: _Scope, tasks: tuple[ir.Task, ...]) -> None:
                 visit(call.task, (*path, name))
 
     for t in tasks:
-        visit(t.name, ())
+        if t.name in cyclic:
+            visit(t.name, ())
 
 
 # -- the whole spec -----------------------------------------------------------
@@ -521,9 +543,9 @@ def _check_overrides(scope: _Scope, constants: Sequence[tuple[str, float]]) -> N
         elif not isinstance(decl, ast.Const):
             scope.err("GK103", f"--set {name}: '{name}' is a {scope.kind_of(name)}, not a "
                       "constant", None)
-        elif not (math.isfinite(value) and value > 0):
-            scope.err("GK301", f"--set {name}: a rate or weight must be a positive number, "
-                      f"got {value:g}", None)
+        elif not (math.isfinite(value) and 0 < value <= MAX_NUMBER):
+            scope.err("GK301", f"--set {name}: a rate or weight must be a positive number "
+                      f"up to {MAX_NUMBER:g}, got {value:g}", None)
 
 
 def _root(scope: _Scope, main: ast.Module, root_given: bool
