@@ -15,18 +15,20 @@ from xml.sax.saxutils import escape, quoteattr
 from jinja2 import Environment, PackageLoader, StrictUndefined
 from markupsafe import Markup
 
+from gkdsl.compile.svg import centre, picture
 from gkdsl.net.build import safe_id
-from gkdsl.net.model import Layer, Net, Origin, Place, Server, Transition
+from gkdsl.net.model import Arc, Layer, Net, Origin, Place, Server, Transition
 
 
 class Format(StrEnum):
     PIPE = "pipe"
     PNML = "pnml"
     DOT = "dot"
+    SVG = "svg"
 
     @property
     def suffix(self) -> str:
-        return {"pipe": ".pipe.xml", "pnml": ".pnml", "dot": ".dot"}[self.value]
+        return {"pipe": ".pipe.xml", "pnml": ".pnml", "dot": ".dot", "svg": ".svg"}[self.value]
 
 
 def _num(value: float) -> str:
@@ -51,6 +53,20 @@ def _origin(origin: Origin) -> str:
     return f"<origin{attrs}>{escape(origin.text)}</origin>"
 
 
+def _iso_offset(offset: tuple[float, float]) -> Markup:
+    """ISO PNML's annotation offset; left out at (0, 0), where it says nothing."""
+    if offset == (0.0, 0.0):
+        return Markup("")
+    return Markup(f'<graphics><offset x="{_num(offset[0])}" y="{_num(offset[1])}"/></graphics>')
+
+
+def _arcpath(arc: Arc, net: Net) -> list[tuple[float, float]]:
+    """PIPE's <arcpath>: the source's centre, the bend points, the target's centre."""
+    if not arc.points:
+        return []
+    return [centre(net, arc.source), *arc.points, centre(net, arc.target)]
+
+
 def _dotid(text: str) -> str:
     return json.dumps(str(text), ensure_ascii=False)
 
@@ -70,6 +86,7 @@ def _xml_env() -> Environment:
     """The XML templates escape every value; origins are already markup."""
     env = _env().overlay(autoescape=True)
     env.filters["origin"] = lambda o: Markup(_origin(o))
+    env.filters.update(iso_offset=_iso_offset, arcpath=_arcpath)
     return env
 
 
@@ -89,5 +106,7 @@ def render(net: Net, fmt: Format) -> str:
         raise ValueError("render needs a laid-out net (gkdsl.layout.layout)")
     if fmt is Format.DOT:
         return _env().get_template("net.dot.j2").render(net=net, clusters=_clusters(net))
+    if fmt is Format.SVG:
+        return _xml_env().get_template("svg.j2").render(picture=picture(net))
     name = "pipe.xml.j2" if fmt is Format.PIPE else "pnml.xml.j2"
     return _xml_env().get_template(name).render(net=net)

@@ -58,6 +58,8 @@ class Place:
     origin: Origin | None = None
     position: tuple[float, float] | None = None
     capacity: int = 0  # 0 means unlimited, as in PIPE
+    # Where the name is written, from the position: the text's top-left corner.
+    label_offset: tuple[float, float] = (0.0, 0.0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,6 +77,7 @@ class Transition:
     # spec. Every instance of the choice (a sub-task expanded twice) carries the same
     # pair, so sweeping or learning a choice point's weights changes all of them.
     decision: tuple[str, str] | None = None
+    label_offset: tuple[float, float] = (0.0, 0.0)  # as for a place
 
     @property
     def immediate(self) -> bool:
@@ -87,6 +90,9 @@ class Arc:
     target: str
     weight: int = 1
     inhibitor: bool = False
+    # Bend points between the source's centre and the target's centre, in order
+    # (PIPE's <arcpath> without its first and last point, which are the ends).
+    points: tuple[tuple[float, float], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from gkdsl.net.model import Arc, Net, Place, Transition
 from gkdsl.net.pnml.values import bad, node_id_of
@@ -35,7 +35,13 @@ class Draft:
     transitions: list[Transition] = field(default_factory=list)
     # (source id, target id, weight, inhibitor, element) as written, resolved at the end
     arcs: list[tuple[str, str, int, bool, Element]] = field(default_factory=list)
+    bends: dict[int, tuple[tuple[float, float], ...]] = field(default_factory=dict)  # by arc
     aliases: dict[str, tuple[str, Element]] = field(default_factory=dict)  # reference nodes
+
+    def keep_bends(self, bends: tuple[tuple[float, float], ...]) -> None:
+        """The bend points of the arc appended last."""
+        if bends:
+            self.bends[len(self.arcs) - 1] = bends
 
     def resolve(self, node_id: str) -> str:
         seen: set[str] = set()
@@ -50,7 +56,8 @@ class Draft:
         for alias, (target, element) in self.aliases.items():
             if self.resolve(alias) not in places | transitions:
                 raise bad(f"reference '{alias}' points at unknown node '{target}'", element)
-        arcs = tuple(self._arc(a, places, transitions) for a in self.arcs)
+        arcs = tuple(replace(self._arc(a, places, transitions), points=self.bends.get(i, ()))
+                     for i, a in enumerate(self.arcs))
         return Net(
             name,
             tuple(self.places),

@@ -11,6 +11,7 @@ from typing import TypeVar
 
 from gkdsl.net.model import Kind, Layer, Net, Origin, Place, Server, Transition
 from gkdsl.net.pnml.draft import Draft, Ids
+from gkdsl.net.pnml.graphics import iso_bends, name_offset
 from gkdsl.net.pnml.values import (
     arc_ends,
     bad,
@@ -63,6 +64,7 @@ def _read_iso_page(page: Element, draft: Draft, ids: Ids) -> None:
             draft.transitions.append(_iso_transition(node, ids.claim(node)))
         elif node.tag == "arc":
             draft.arcs.append(_iso_arc(node, ids.claim(node)))
+            draft.keep_bends(iso_bends(node))
         elif node.tag in ("referencePlace", "referenceTransition"):
             draft.aliases[ids.claim(node)] = (node.attrs.get("ref", "").strip(), node)
 
@@ -133,6 +135,7 @@ def _iso_place(node: Element, node_id: str) -> Place:
         layer=_layer(extra),
         origin=_origin(extra),
         position=position_of(node),
+        label_offset=name_offset(node),
         capacity=capacity,
     )
 
@@ -169,6 +172,7 @@ def _iso_transition(node: Element, node_id: str) -> Transition:
         origin=_origin(extra),
         position=position_of(node),
         decision=_decision(extra),
+        label_offset=name_offset(node),
     )
 
 

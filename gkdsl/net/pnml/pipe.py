@@ -13,6 +13,7 @@ from pathlib import Path
 
 from gkdsl.net.model import Kind, Net, Place, Server, Transition
 from gkdsl.net.pnml.draft import Draft, Ids
+from gkdsl.net.pnml.graphics import name_offset, pipe_bends
 from gkdsl.net.pnml.values import (
     NUM,
     NUMBER,
@@ -109,6 +110,7 @@ def read_pipe(net: Element, file: str) -> Net:
                 functional[transition.id] = dependent
         elif node.tag == "arc":
             draft.arcs.append(_pipe_arc(node, ids.claim(node), tokens))
+            draft.keep_bends(pipe_bends(node))
     result = draft.net(net.attrs.get("id", "").strip() or Path(file).stem, "pipe", file)
     return _apply_functional(result, functional)
 
@@ -133,6 +135,7 @@ def _pipe_place(node: Element, node_id: str, tokens: _TokenCounts) -> Place:
         label=name[0] if name and name[0] else node_id,
         initial=tokens.count(marking[0], marking[1], "initial marking") if marking else 0,
         position=position_of(node),
+        label_offset=name_offset(node),
         capacity=natural(capacity[0], capacity[1], "capacity") if capacity else 0,
     )
 
@@ -160,6 +163,7 @@ def _pipe_transition(
         priority=natural(priority[0], priority[1], "priority") if priority else 1,
         server=server if kind is Kind.EXPONENTIAL else Server.SINGLE,
         position=position_of(node),
+        label_offset=name_offset(node),
     )
     return transition, dependent
 

@@ -1,0 +1,65 @@
+"""Crossing reduction: the order of the nodes within each row, by igraph's Sugiyama layout.
+
+The rows are ours (rank.py); igraph's ``layout_sugiyama`` only orders each
+row (barycentre sweeps) and adds a dummy vertex wherever a link passes a row
+without stopping, which is where that link's route will pass it. igraph is a
+C library: deterministic for a given input, and fast enough to run over the
+whole net (its sweeps are linear in the vertices and links per iteration).
+
+A test arc pair (to a place and back) is one link: both arcs share its route.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import igraph
+
+# Barycentre sweeps; more changed nothing on the goalkeeper nets, fewer lost crossings.
+SWEEPS = 30
+
+
+@dataclass(frozen=True)
+class Link:
+    """One route between two nodes, ``upper`` on the lower-numbered row."""
+
+    upper: str
+    lower: str
+    dummies: tuple[float, ...]  # igraph x on each row strictly between the two
+
+
+@dataclass(frozen=True)
+class Ordering:
+    x: dict[str, float]  # each node's igraph x (its order within its row)
+    links: tuple[Link, ...]
+    link_of: dict[tuple[str, str], int]  # (upper, lower) -> index in links
+
+
+def order(nodes: list[str], rank: dict[str, int], arcs: list[tuple[str, str]]) -> Ordering:
+    index = {n: i for i, n in enumerate(nodes)}
+    pairs: dict[tuple[str, str], int] = {}
+    for s, t in arcs:
+        key = (s, t) if rank[s] < rank[t] else (t, s)
+        pairs.setdefault(key, len(pairs))
+    edges = [(index[u], index[v]) for u, v in pairs]
+    g = igraph.Graph(n=len(nodes), edges=edges, directed=True)
+    laid = g.layout_sugiyama(layers=[rank[n] for n in nodes], maxiter=SWEEPS)
+    x = {n: float(laid[index[n]][0]) for n in nodes}
+    links = tuple(Link(u, v, _per_row((x[u], rank[u]), route, (x[v], rank[v])))
+                  for (u, v), route in zip(pairs, laid.edge_routing, strict=True))
+    return Ordering(x, links, pairs)
+
+
+def _per_row(start: tuple[float, int], route: list[list[float]],
+             end: tuple[float, int]) -> tuple[float, ...]:
+    """igraph leaves out the dummies in line with their neighbours: put one back per row."""
+    path = [(start[0], float(start[1])), *((float(p[0]), float(p[1])) for p in route),
+            (end[0], float(end[1]))]
+    out: list[float] = []
+    k = 0
+    for row in range(start[1] + 1, end[1]):
+        while path[k + 1][1] < row:
+            k += 1
+        (x0, y0), (x1, y1) = path[k], path[k + 1]
+        out.append(x0 + (x1 - x0) * (row - y0) / (y1 - y0))
+    return tuple(out)
