@@ -32,13 +32,13 @@ def layout(net: Net) -> Net:
     nodes = [*(p.id for p in net.places), *(t.id for t in net.transitions)]
     if not nodes:
         return net
-    rank, _ = ranks(net)
-    ordering = order(nodes, rank, [(a.source, a.target) for a in net.arcs])
+    rank, back = ranks(net)
+    ordering = order(nodes, rank, [(a.source, a.target) for a in net.arcs], frozenset(back))
     cols = columns(net, rank, ordering)
-    paths = routes(ordering, rank, cols)
+    paths, pitch = routes(ordering, rank, cols)
 
     def where(n: str) -> tuple[float, float]:
-        return (cols.node[n] - HALF, row_top(rank[n]))
+        return (cols.node[n] - HALF, row_top(rank[n], pitch))
 
     def bend(a: Arc) -> Arc:
         key = (a.source, a.target)

@@ -33,9 +33,11 @@ class Ordering:
     x: dict[str, float]  # each node's igraph x (its order within its row)
     links: tuple[Link, ...]
     link_of: dict[tuple[str, str], int]  # (upper, lower) -> index in links
+    back: frozenset[tuple[str, str]]  # arcs that go back up (a loop's way back)
 
 
-def order(nodes: list[str], rank: dict[str, int], arcs: list[tuple[str, str]]) -> Ordering:
+def order(nodes: list[str], rank: dict[str, int], arcs: list[tuple[str, str]],
+          back: frozenset[tuple[str, str]] = frozenset()) -> Ordering:
     index = {n: i for i, n in enumerate(nodes)}
     pairs: dict[tuple[str, str], int] = {}
     for s, t in arcs:
@@ -47,7 +49,7 @@ def order(nodes: list[str], rank: dict[str, int], arcs: list[tuple[str, str]]) -
     x = {n: float(laid[index[n]][0]) for n in nodes}
     links = tuple(Link(u, v, _per_row((x[u], rank[u]), route, (x[v], rank[v])))
                   for (u, v), route in zip(pairs, laid.edge_routing, strict=True))
-    return Ordering(x, links, pairs)
+    return Ordering(x, links, pairs, back)
 
 
 def _per_row(start: tuple[float, int], route: list[list[float]],

@@ -1,10 +1,11 @@
 """Pixel columns of the nodes and of the routes passing a row, from igraph's order.
 
-Each row is a strip ROW px tall: the nodes at its top, their names under
-them, then room for the arcs' ports. Within a row the nodes keep igraph's
-order and, where there is room, its x; a node takes the width of its name
-(PIPE writes the id), so no two names overlap. A route passing a row takes a
-narrow slot of its own, so it never runs over a node there.
+Each row is a strip ROW px tall: the nodes at its top with their names to
+their right (as PIPE places them), then room for the arcs' ports. Within a row
+the nodes keep igraph's order and, where there is room, its x; a node takes
+its own width and its name's (PIPE writes the id), so no two names overlap.
+A route passing a row takes a narrow slot of its own, so it never runs over a
+node there. A loop's way back up keeps to the right of every row it passes.
 
 In the full net the layers stand in bands, left to right: environment,
 executor, coordinator (an action place stands with the plan that starts it).
@@ -14,19 +15,21 @@ Each predicate's NOT_X sits right of its X.
 from __future__ import annotations
 
 from collections import defaultdict
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from gkdsl.compile.layout.geometry import SIZE, label_width
 from gkdsl.compile.layout.order import Ordering
 from gkdsl.compile.layout.rank import is_predicate, pair_key
 from gkdsl.net.model import Layer, Net
 
-ROW = 130.0  # px from one row's top to the next
+ROW = 110.0  # px from one row's top to the next
 MARGIN = 60.0
 UNIT = 40.0  # px per unit of igraph's x, where the names leave room
-GAP = 14.0  # between two names on a row
+GAP = 16.0  # between a name and the next node on its row
+NAME_X = SIZE + 2.0  # a name starts this far right of its node's position
 SLOT = 10.0  # width a passing route takes
 BAND_GAP = 80.0
+SIDE = 1e6  # igraph x given to a loop's way back: right of everything
 BANDS = (Layer.ENVIRONMENT, Layer.EXECUTOR, Layer.COORDINATOR, Layer.EXTERNAL)
 
 
@@ -34,7 +37,8 @@ BANDS = (Layer.ENVIRONMENT, Layer.EXECUTOR, Layer.COORDINATOR, Layer.EXTERNAL)
 class Item:
     key: str | tuple[int, int]  # a node id, or (link, row) for a route passing the row
     desired: float
-    width: float
+    left: float  # extent left of the centre
+    right: float  # extent right of the centre, name included
 
 
 @dataclass(frozen=True)
@@ -43,8 +47,8 @@ class Columns:
     passing: dict[tuple[int, int], float]  # x of each link on each row it passes
 
 
-def row_top(row: int) -> float:
-    return MARGIN + row * ROW
+def row_top(row: int, pitch: float = ROW) -> float:
+    return MARGIN + row * pitch
 
 
 def note(net: Net, node_id: str) -> str:
@@ -71,12 +75,16 @@ def _rows(net: Net, rank: dict[str, int], ordering: Ordering) -> dict[tuple[int,
         bands = dict.fromkeys(rank, 0)
     rows: dict[tuple[int, int], list[Item]] = defaultdict(list)
     for n in rank:
-        width = max(SIZE, label_width(n), label_width(note(net, n))) + GAP
-        rows[(bands[n], rank[n])].append(Item(n, ordering.x[n], width))
+        name = max(label_width(n), label_width(note(net, n)))
+        rows[(bands[n], rank[n])].append(Item(n, ordering.x[n], SIZE / 2 + GAP / 2,
+                                              NAME_X - SIZE / 2 + name + GAP / 2))
     for i, link in enumerate(ordering.links):
         first = rank[link.upper] + 1
+        # a way back up (a loop) keeps to the side, the outer loop outside the inner
+        side = (SIDE + len(link.dummies)) if (link.lower, link.upper) in ordering.back else None
         for k, x in enumerate(link.dummies):
-            rows[(bands[link.upper], first + k)].append(Item((i, first + k), x, SLOT))
+            rows[(bands[link.upper], first + k)].append(
+                Item((i, first + k), x if side is None else side, SLOT / 2, SLOT / 2))
     for items in rows.values():
         items.sort(key=lambda it: (it.desired, str(it.key)))
         _pairs_together(net, items)
@@ -98,7 +106,7 @@ def _pairs_together(net: Net, items: list[Item]) -> None:
         if isinstance(it.key, str) and is_predicate(net, it.key):
             partner = negatives.pop(pair_key(net, it.key), None)
             if partner is not None:
-                items.append(Item(partner.key, it.desired, partner.width))
+                items.append(replace(partner, desired=it.desired))
     items.extend(negatives.values())  # a NOT_X without its X
 
 
@@ -108,14 +116,15 @@ def columns(net: Net, rank: dict[str, int], ordering: Ordering) -> Columns:
     left = MARGIN
     for band in sorted({b for b, _ in rows}):
         mine = {r: items for (b, r), items in rows.items() if b == band}
-        low = min(it.desired for items in mine.values() for it in items) * UNIT
+        low = min(it.desired for items in mine.values() for it in items if it.desired < SIDE)
         right = left
         for items in mine.values():
             edge = left
             for it in items:  # keep igraph's x where the names leave room
-                c = max(left + (it.desired * UNIT - low) + it.width / 2, edge + it.width / 2)
+                wanted = left + (it.desired - low) * UNIT if it.desired < SIDE else edge
+                c = max(wanted + it.left, edge + it.left)
                 centres[it.key] = c
-                edge = c + it.width / 2
+                edge = c + it.right
             right = max(right, edge)
         left = right + BAND_GAP
     node = {k: v for k, v in centres.items() if isinstance(k, str)}

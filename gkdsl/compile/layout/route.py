@@ -16,24 +16,28 @@ one route.
 
 from __future__ import annotations
 
+import math
 from collections import defaultdict
 
-from gkdsl.compile.layout.geometry import HALF, LINE, label_width
+from gkdsl.compile.layout.geometry import LINE
 from gkdsl.compile.layout.order import Ordering
-from gkdsl.compile.layout.place import Columns, note, row_top
+from gkdsl.compile.layout.place import NAME_X, ROW, Columns, note, row_top
 
-NAME_Y = 32.0  # the name's top, below the node's top (the node is 30 px)
-BELOW = NAME_Y + 2 * LINE + 4.0  # bottom ports, under two lines of name
+NAME_Y = 8.0  # the name's top, below the node's top: beside the node's middle
+BELOW = NAME_Y + 2 * LINE + 10.0  # bottom ports, under two lines of name
 ABOVE = -8.0  # top ports
 SPREAD = 24.0  # the width over which one side's ports are spread
 STEP = 6.0  # between two ports, where there is room
+FLAT = 300.0  # a stretch reaching further sideways than this takes a level track
+TRACK = 4.0  # between two level tracks
+CROWD = 200  # with more long stretches in one gap, all take tracks (pairs cost k^2)
 
 Point = tuple[float, float]
 
 
 def label_offset(node_id: str) -> tuple[float, float]:
-    """The name centred under the node."""
-    return (HALF - label_width(node_id) / 2, NAME_Y)
+    """The name right of the node, clear of the ports under and above it."""
+    return (NAME_X, NAME_Y)
 
 
 def _ports(ordering: Ordering, rank: dict[str, int],
@@ -55,20 +59,77 @@ def _ports(ordering: Ordering, rank: dict[str, int],
     return offsets
 
 
-def routes(ordering: Ordering, rank: dict[str, int], cols: Columns) -> list[tuple[Point, ...]]:
-    """Each link's bend points, from its upper node down to its lower node."""
+def _columns(ordering: Ordering, rank: dict[str, int], cols: Columns) -> list[list[float]]:
+    """Each link's x on every row it touches, top to bottom: its port, slots, port."""
     ports = _ports(ordering, rank, cols)
     out = []
     for i, link in enumerate(ordering.links):
         top, bottom = rank[link.upper], rank[link.lower]
-        points: list[Point] = [(cols.node[link.upper] + ports[(i, link.upper)],
-                                row_top(top) + BELOW)]
-        for row in range(top + 1, bottom):
-            x = cols.passing[(i, row)]
-            points += [(x, row_top(row) + ABOVE), (x, row_top(row) + BELOW)]
-        points.append((cols.node[link.lower] + ports[(i, link.lower)], row_top(bottom) + ABOVE))
-        out.append(tuple(points))
+        xs = [cols.node[link.upper] + ports[(i, link.upper)]]
+        xs += [cols.passing[(i, row)] for row in range(top + 1, bottom)]
+        xs.append(cols.node[link.lower] + ports[(i, link.lower)])
+        out.append(xs)
     return out
+
+
+def _close(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """Would two stretches across one gap (x at its top, x at its bottom) look like one?
+
+    Judged at the least row pitch, where they are flattest: within a pixel of
+    each other's line at both ends, along a shared stretch.
+    """
+    height = ROW - BELOW + ABOVE
+    for p, q in ((a, b), (b, a)):
+        length = math.hypot(p[1] - p[0], height)
+        if max(abs(q[e] - p[e]) * height / length for e in (0, 1)) > 1.0:
+            return False
+    return min(max(a), max(b)) > max(min(a), min(b))
+
+
+def _tracks(ordering: Ordering, rank: dict[str, int],
+            xs: list[list[float]]) -> dict[tuple[int, int], int]:
+    """(link, gap) -> its level track, for each long, nearly level stretch that
+    would lie on top of another one in the same gap: it goes down to a track of
+    its own instead, across, and down again. Other stretches cross straight."""
+    flats: dict[int, list[tuple[float, float, int]]] = defaultdict(list)
+    for i, link in enumerate(ordering.links):
+        top = rank[link.upper]
+        for k in range(len(xs[i]) - 1):
+            if abs(xs[i][k + 1] - xs[i][k]) > FLAT:
+                flats[top + k].append((xs[i][k], xs[i][k + 1], i))
+    tracks = {}
+    for gap, stretches in flats.items():
+        stretches.sort()
+        crowded = {i for n, (a0, a1, i) in enumerate(stretches)
+                   for b0, b1, j in stretches[n + 1:] if _close((a0, a1), (b0, b1))
+                   for i in (i, j)} if len(stretches) <= CROWD else {i for *_, i in stretches}
+        for j, (*_, i) in enumerate(s for s in stretches if s[2] in crowded):
+            tracks[(i, gap)] = j
+    return tracks
+
+
+def routes(ordering: Ordering, rank: dict[str, int],
+           cols: Columns) -> tuple[list[tuple[Point, ...]], float]:
+    """Each link's bend points, from its upper node down to its lower node, and the
+    row pitch they need (taller when a gap holds many level tracks)."""
+    xs = _columns(ordering, rank, cols)
+    tracks = _tracks(ordering, rank, xs)
+    busiest = max(tracks.values(), default=-1) + 1
+    pitch = max(ROW, BELOW - ABOVE + TRACK * (busiest + 1))
+    out = []
+    for i, link in enumerate(ordering.links):
+        top, bottom = rank[link.upper], rank[link.lower]
+        points: list[Point] = [(xs[i][0], row_top(top, pitch) + BELOW)]
+        for k, row in enumerate(range(top + 1, bottom + 1)):
+            track = tracks.get((i, row - 1))
+            if track is not None:
+                level = row_top(row - 1, pitch) + BELOW + TRACK * (track + 1)
+                points += [(xs[i][k], level), (xs[i][k + 1], level)]
+            points.append((xs[i][k + 1], row_top(row, pitch) + ABOVE))
+            if row < bottom:
+                points.append((xs[i][k + 1], row_top(row, pitch) + BELOW))
+        out.append(tuple(points))
+    return out, pitch
 
 
 __all__ = ["label_offset", "note", "routes"]
