@@ -14,7 +14,7 @@ from util import DATA, ROOT, run_gkdsl
 from gkdsl.compile.emit import Format, render
 from gkdsl.compile.pipeline import compile_spec
 from gkdsl.language import ir
-from gkdsl.net.model import Kind, Net
+from gkdsl.net.model import Kind, Layer, Net
 
 GOLDEN = DATA / "golden"
 GOALKEEPER = ROOT / "specs" / "goalkeeper.gk"
@@ -185,12 +185,17 @@ def test_no_two_nodes_overlap(root: str | None) -> None:
 
 
 def test_layers_stand_apart_left_to_right() -> None:
+    """Bands: environment (predicates, events), executor (effects), coordinator (the
+    plan, with the action places it starts)."""
     net = compile_spec(GOALKEEPER).net
     assert net is not None
-    def xs(prefix: str) -> list[float]:
-        return [p.position[0] for p in net.places  # type: ignore[index]
-                if p.label.startswith(prefix)]
-    assert max(xs("predicate.")) < min(xs("action.")) < min(xs("task."))
+    def xs(layer: Layer) -> list[float]:
+        return [n.position[0] for n in (*net.places, *net.transitions)  # type: ignore[index]
+                if n.layer is layer and not n.label.startswith("action.")]
+    env, executor = xs(Layer.ENVIRONMENT), xs(Layer.EXECUTOR)
+    assert max(env) < min(executor) and max(executor) < min(xs(Layer.COORDINATOR))
+    actions = [p.position[0] for p in net.places if p.label.startswith("action.")]  # type: ignore[index]
+    assert min(actions) > max(executor)
 
 
 # -- determinism and atomic output -------------------------------------------

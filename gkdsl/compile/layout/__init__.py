@@ -44,7 +44,7 @@ def layout(net: Net) -> Net:
         key = (a.source, a.target)
         down = key in ordering.link_of
         path = paths[ordering.link_of[key] if down else ordering.link_of[(a.target, a.source)]]
-        return replace(a, points=path if down else path[::-1])
+        return Arc(a.source, a.target, a.weight, a.inhibitor, path if down else path[::-1])
 
     return net.with_nodes(
         places=tuple(replace(p, position=where(p.id), label_offset=label_offset(p.id))

@@ -15,7 +15,7 @@ Each predicate's NOT_X sits right of its X.
 from __future__ import annotations
 
 from collections import defaultdict
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from gkdsl.compile.layout.geometry import SIZE, label_width
 from gkdsl.compile.layout.order import Ordering
@@ -33,12 +33,10 @@ SIDE = 1e6  # igraph x given to a loop's way back: right of everything
 BANDS = (Layer.ENVIRONMENT, Layer.EXECUTOR, Layer.COORDINATOR, Layer.EXTERNAL)
 
 
-@dataclass(frozen=True)
-class Item:
-    key: str | tuple[int, int]  # a node id, or (link, row) for a route passing the row
-    desired: float
-    left: float  # extent left of the centre
-    right: float  # extent right of the centre, name included
+# A row's item: (igraph x, sequence number, key, extent left of the centre, extent
+# right of it, name included). The key is a node id, or (link, row) for a route
+# passing the row. Plain tuples: there is one per node and per passing route.
+Item = tuple[float, int, "str | tuple[int, int]", float, float]
 
 
 @dataclass(frozen=True)
@@ -74,40 +72,50 @@ def _rows(net: Net, rank: dict[str, int], ordering: Ordering) -> dict[tuple[int,
     if len(set(bands.values())) == 1:
         bands = dict.fromkeys(rank, 0)
     rows: dict[tuple[int, int], list[Item]] = defaultdict(list)
+    seq = 0
     for n in rank:
         name = max(label_width(n), label_width(note(net, n)))
-        rows[(bands[n], rank[n])].append(Item(n, ordering.x[n], SIZE / 2 + GAP / 2,
-                                              NAME_X - SIZE / 2 + name + GAP / 2))
+        rows[(bands[n], rank[n])].append((ordering.x[n], seq, n, SIZE / 2 + GAP / 2,
+                                          NAME_X - SIZE / 2 + name + GAP / 2))
+        seq += 1
     for i, link in enumerate(ordering.links):
         first = rank[link.upper] + 1
         # a way back up (a loop) keeps to the side, the outer loop outside the inner
         side = (SIDE + len(link.dummies)) if (link.lower, link.upper) in ordering.back else None
+        band = bands[link.upper]
         for k, x in enumerate(link.dummies):
-            rows[(bands[link.upper], first + k)].append(
-                Item((i, first + k), x if side is None else side, SLOT / 2, SLOT / 2))
+            rows[(band, first + k)].append((x if side is None else side, seq, (i, first + k),
+                                            SLOT / 2, SLOT / 2))
+            seq += 1
+    negatives = {p.id: pair_key(net, p.id) for p in net.places
+                 if is_predicate(net, p.id) and p.label.startswith("predicate.NOT_")}
+    positives = {p.id: pair_key(net, p.id) for p in net.places
+                 if is_predicate(net, p.id) and p.id not in negatives}
     for items in rows.values():
-        items.sort(key=lambda it: (it.desired, str(it.key)))
-        _pairs_together(net, items)
+        items.sort()
+        if negatives:
+            _pairs_together(items, negatives, positives)
     return rows
 
 
-def _pairs_together(net: Net, items: list[Item]) -> None:
+def _pairs_together(items: list[Item], negatives: dict[str, str],
+                    positives: dict[str, str]) -> None:
     """Move each NOT_X right after its X (both are on one row by construction)."""
-    negatives = {pair_key(net, it.key): it for it in items
-                 if isinstance(it.key, str) and is_predicate(net, it.key)
-                 and net.place(it.key).label.startswith("predicate.NOT_")}
-    if not negatives:
+    here = {positives[it[2]] for it in items if isinstance(it[2], str) and it[2] in positives}
+    mine = {negatives[it[2]]: it for it in items
+            if isinstance(it[2], str) and it[2] in negatives and negatives[it[2]] in here}
+    if not mine:
         return
-    moved = {it.key for it in negatives.values()}
-    kept = [it for it in items if it.key not in moved]
+    kept = [it for it in items if not (isinstance(it[2], str) and it[2] in negatives
+                                       and negatives[it[2]] in mine)]
     items.clear()
     for it in kept:
         items.append(it)
-        if isinstance(it.key, str) and is_predicate(net, it.key):
-            partner = negatives.pop(pair_key(net, it.key), None)
-            if partner is not None:
-                items.append(replace(partner, desired=it.desired))
-    items.extend(negatives.values())  # a NOT_X without its X
+        key = positives.get(it[2]) if isinstance(it[2], str) else None
+        partner = mine.pop(key, None) if key is not None else None
+        if partner is not None:
+            items.append((it[0], partner[1], partner[2], partner[3], partner[4]))
+    items.extend(mine.values())  # a NOT_X whose X is on another row
 
 
 def columns(net: Net, rank: dict[str, int], ordering: Ordering) -> Columns:
@@ -115,18 +123,38 @@ def columns(net: Net, rank: dict[str, int], ordering: Ordering) -> Columns:
     centres: dict[str | tuple[int, int], float] = {}
     left = MARGIN
     for band in sorted({b for b, _ in rows}):
-        mine = {r: items for (b, r), items in rows.items() if b == band}
-        low = min(it.desired for items in mine.values() for it in items if it.desired < SIDE)
+        mine = [items for (b, _), items in rows.items() if b == band]
+        low = min((it[0] for items in mine for it in items if it[0] < SIDE), default=0.0)
         right = left
-        for items in mine.values():
+        for items in mine:
             edge = left
-            for it in items:  # keep igraph's x where the names leave room
-                wanted = left + (it.desired - low) * UNIT if it.desired < SIDE else edge
-                c = max(wanted + it.left, edge + it.left)
-                centres[it.key] = c
-                edge = c + it.right
+            for desired, _, key, before, after in items:  # igraph's x where names leave room
+                wanted = left + (desired - low) * UNIT if desired < SIDE else edge
+                c = max(wanted, edge) + before
+                centres[key] = c
+                edge = c + after
             right = max(right, edge)
         left = right + BAND_GAP
     node = {k: v for k, v in centres.items() if isinstance(k, str)}
     passing = {k: v for k, v in centres.items() if isinstance(k, tuple)}
+    _straighten(ordering, rank, passing)
     return Columns(node, passing)
+
+
+def _straighten(ordering: Ordering, rank: dict[str, int],
+                passing: dict[tuple[int, int], float]) -> None:
+    """A loop's way back runs up in one straight line, right of the rows it passes.
+
+    Only moves rightwards, where a row holds nothing but other ways back: the
+    inner loops are done first, and an outer one keeps outside them.
+    """
+    used: dict[int, float] = {}  # row -> x of the last way back placed there
+    loops = sorted((len(link.dummies), i) for i, link in enumerate(ordering.links)
+                   if link.dummies and (link.lower, link.upper) in ordering.back)
+    for _, i in loops:
+        rows = range(rank[ordering.links[i].upper] + 1, rank[ordering.links[i].lower])
+        x = max(max(passing[(i, r)] for r in rows),
+                max((used[r] + SLOT for r in rows if r in used), default=0.0))
+        for r in rows:
+            passing[(i, r)] = x
+            used[r] = x
