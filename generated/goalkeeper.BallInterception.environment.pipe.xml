@@ -3,212 +3,212 @@
 <net id="Goalkeeper.environment" type="P/T net">
 <token id="Default" enabled="true" red="0" green="0" blue="0"/>
 <place id="BallInGoal">
- <graphics><position x="60.0" y="60.0"/></graphics>
- <name><value>predicate.BallInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="394.0" y="60.0"/></graphics>
+ <name><value>predicate.BallInGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallInGoal">
- <graphics><position x="140.0" y="60.0"/></graphics>
- <name><value>predicate.NOT_BallInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="512.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_BallInGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInCloseGoal">
- <graphics><position x="60.0" y="140.0"/></graphics>
- <name><value>predicate.BallInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="658.0" y="60.0"/></graphics>
+ <name><value>predicate.BallInCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallInCloseGoal">
- <graphics><position x="140.0" y="140.0"/></graphics>
- <name><value>predicate.NOT_BallInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="811.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_BallInCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInPenaltyArea">
- <graphics><position x="60.0" y="220.0"/></graphics>
- <name><value>predicate.BallInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="992.0" y="60.0"/></graphics>
+ <name><value>predicate.BallInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallInPenaltyArea">
- <graphics><position x="140.0" y="220.0"/></graphics>
- <name><value>predicate.NOT_BallInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1159.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_BallInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInOffGoal">
- <graphics><position x="60.0" y="300.0"/></graphics>
- <name><value>predicate.BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="88.0" y="60.0"/></graphics>
+ <name><value>predicate.BallInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallInOffGoal">
- <graphics><position x="140.0" y="300.0"/></graphics>
- <name><value>predicate.NOT_BallInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="227.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_BallInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKInGoal">
- <graphics><position x="60.0" y="380.0"/></graphics>
- <name><value>predicate.GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1994.0" y="60.0"/></graphics>
+ <name><value>predicate.GKInGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKInGoal">
- <graphics><position x="140.0" y="380.0"/></graphics>
- <name><value>predicate.NOT_GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2098.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKInGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKInCloseGoal">
- <graphics><position x="60.0" y="460.0"/></graphics>
- <name><value>predicate.GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1354.0" y="60.0"/></graphics>
+ <name><value>predicate.GKInCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKInCloseGoal">
- <graphics><position x="140.0" y="460.0"/></graphics>
- <name><value>predicate.NOT_GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1493.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKInCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKInPenaltyArea">
- <graphics><position x="60.0" y="540.0"/></graphics>
- <name><value>predicate.GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1660.0" y="60.0"/></graphics>
+ <name><value>predicate.GKInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKInPenaltyArea">
- <graphics><position x="140.0" y="540.0"/></graphics>
- <name><value>predicate.NOT_GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1813.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKInOffGoal">
- <graphics><position x="60.0" y="620.0"/></graphics>
- <name><value>predicate.GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2522.0" y="60.0"/></graphics>
+ <name><value>predicate.GKInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKInOffGoal">
- <graphics><position x="140.0" y="620.0"/></graphics>
- <name><value>predicate.NOT_GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2647.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallMoving2Goal">
- <graphics><position x="60.0" y="700.0"/></graphics>
- <name><value>predicate.BallMoving2Goal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2800.0" y="60.0"/></graphics>
+ <name><value>predicate.BallMoving2Goal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallMoving2Goal">
- <graphics><position x="140.0" y="700.0"/></graphics>
- <name><value>predicate.NOT_BallMoving2Goal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2953.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_BallMoving2Goal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallStopped">
- <graphics><position x="60.0" y="780.0"/></graphics>
- <name><value>predicate.BallStopped</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3134.0" y="60.0"/></graphics>
+ <name><value>predicate.BallStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallStopped">
- <graphics><position x="140.0" y="780.0"/></graphics>
- <name><value>predicate.NOT_BallStopped</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3259.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_BallStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKClose2Ball">
- <graphics><position x="60.0" y="860.0"/></graphics>
- <name><value>predicate.GKClose2Ball</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2230.0" y="60.0"/></graphics>
+ <name><value>predicate.GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKClose2Ball">
- <graphics><position x="140.0" y="860.0"/></graphics>
- <name><value>predicate.NOT_GKClose2Ball</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2362.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKHasBall">
- <graphics><position x="60.0" y="940.0"/></graphics>
- <name><value>predicate.GKHasBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3412.0" y="60.0"/></graphics>
+ <name><value>predicate.GKHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKHasBall">
- <graphics><position x="140.0" y="940.0"/></graphics>
- <name><value>predicate.NOT_GKHasBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3523.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKInPosition">
- <graphics><position x="60.0" y="1020.0"/></graphics>
- <name><value>predicate.GKInPosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3662.0" y="60.0"/></graphics>
+ <name><value>predicate.GKInPosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKInPosition">
- <graphics><position x="140.0" y="1020.0"/></graphics>
- <name><value>predicate.NOT_GKInPosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3794.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKInPosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKStopped">
- <graphics><position x="60.0" y="1100.0"/></graphics>
- <name><value>predicate.GKStopped</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4204.0" y="60.0"/></graphics>
+ <name><value>predicate.GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKStopped">
- <graphics><position x="140.0" y="1100.0"/></graphics>
- <name><value>predicate.NOT_GKStopped</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4315.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameStart">
- <graphics><position x="60.0" y="1180.0"/></graphics>
- <name><value>predicate.GameStart</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4454.0" y="60.0"/></graphics>
+ <name><value>predicate.GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameStart">
- <graphics><position x="140.0" y="1180.0"/></graphics>
- <name><value>predicate.NOT_GameStart</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4565.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameOver">
- <graphics><position x="60.0" y="1260.0"/></graphics>
- <name><value>predicate.GameOver</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4704.0" y="60.0"/></graphics>
+ <name><value>predicate.GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameOver">
- <graphics><position x="140.0" y="1260.0"/></graphics>
- <name><value>predicate.NOT_GameOver</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4808.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKSeeBall">
- <graphics><position x="60.0" y="1340.0"/></graphics>
- <name><value>predicate.GKSeeBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3954.0" y="60.0"/></graphics>
+ <name><value>predicate.GKSeeBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKSeeBall">
- <graphics><position x="140.0" y="1340.0"/></graphics>
- <name><value>predicate.NOT_GKSeeBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4065.0" y="60.0"/></graphics>
+ <name><value>predicate.NOT_GKSeeBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <transition id="OpponentAttacks">
- <graphics><position x="300.0" y="60.0"/></graphics>
- <name><value>OpponentAttacks</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="68.0" y="170.0"/></graphics>
+ <name><value>OpponentAttacks</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.25</value></rate>
  <timed><value>true</value></timed>
@@ -216,8 +216,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="OpponentShoots">
- <graphics><position x="380.0" y="60.0"/></graphics>
- <name><value>OpponentShoots</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3018.0" y="170.0"/></graphics>
+ <name><value>OpponentShoots</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.4</value></rate>
  <timed><value>true</value></timed>
@@ -225,8 +225,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallReachesCloseGoal">
- <graphics><position x="300.0" y="140.0"/></graphics>
- <name><value>BallReachesCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="778.0" y="170.0"/></graphics>
+ <name><value>BallReachesCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.5</value></rate>
  <timed><value>true</value></timed>
@@ -234,8 +234,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallEntersGoal">
- <graphics><position x="380.0" y="140.0"/></graphics>
- <name><value>BallEntersGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="632.0" y="170.0"/></graphics>
+ <name><value>BallEntersGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.2</value></rate>
  <timed><value>true</value></timed>
@@ -243,8 +243,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallClearedFromCloseGoal">
- <graphics><position x="300.0" y="220.0"/></graphics>
- <name><value>BallClearedFromCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="416.0" y="170.0"/></graphics>
+ <name><value>BallClearedFromCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
  <timed><value>true</value></timed>
@@ -252,8 +252,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallLeavesPenaltyArea">
- <graphics><position x="380.0" y="220.0"/></graphics>
- <name><value>BallLeavesPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="221.0" y="170.0"/></graphics>
+ <name><value>BallLeavesPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
  <timed><value>true</value></timed>
@@ -261,8 +261,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BlockedBallLosesSpeed">
- <graphics><position x="300.0" y="300.0"/></graphics>
- <name><value>BlockedBallLosesSpeed</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3533.0" y="170.0"/></graphics>
+ <name><value>BlockedBallLosesSpeed</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>5.0</value></rate>
  <timed><value>true</value></timed>
@@ -270,8 +270,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="OpponentRecoversBall">
- <graphics><position x="380.0" y="300.0"/></graphics>
- <name><value>OpponentRecoversBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3345.0" y="170.0"/></graphics>
+ <name><value>OpponentRecoversBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.35</value></rate>
  <timed><value>true</value></timed>
@@ -279,8 +279,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="CaughtBallStops">
- <graphics><position x="300.0" y="380.0"/></graphics>
- <name><value>CaughtBallStops</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3728.0" y="170.0"/></graphics>
+ <name><value>CaughtBallStops</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>10.0</value></rate>
  <timed><value>true</value></timed>
@@ -288,8 +288,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToPenaltyArea.from_GKInGoal">
- <graphics><position x="380.0" y="380.0"/></graphics>
- <name><value>GKFollowsBallToPenaltyArea.from_GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2341.0" y="170.0"/></graphics>
+ <name><value>GKFollowsBallToPenaltyArea.from_GKInGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
  <timed><value>true</value></timed>
@@ -297,8 +297,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal">
- <graphics><position x="300.0" y="460.0"/></graphics>
- <name><value>GKFollowsBallToPenaltyArea.from_GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1329.0" y="170.0"/></graphics>
+ <name><value>GKFollowsBallToPenaltyArea.from_GKInCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
  <timed><value>true</value></timed>
@@ -306,8 +306,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToPenaltyArea.from_GKInOffGoal">
- <graphics><position x="380.0" y="460.0"/></graphics>
- <name><value>GKFollowsBallToPenaltyArea.from_GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2669.0" y="170.0"/></graphics>
+ <name><value>GKFollowsBallToPenaltyArea.from_GKInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
  <timed><value>true</value></timed>
@@ -315,8 +315,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInGoal">
- <graphics><position x="300.0" y="540.0"/></graphics>
- <name><value>GKFollowsBallToCloseGoal.from_GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="1692.0" y="170.0"/></graphics>
+ <name><value>GKFollowsBallToCloseGoal.from_GKInGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
  <timed><value>true</value></timed>
@@ -324,8 +324,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea">
- <graphics><position x="380.0" y="540.0"/></graphics>
- <name><value>GKFollowsBallToCloseGoal.from_GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="966.0" y="170.0"/></graphics>
+ <name><value>GKFollowsBallToCloseGoal.from_GKInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
  <timed><value>true</value></timed>
@@ -333,8 +333,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInOffGoal">
- <graphics><position x="300.0" y="620.0"/></graphics>
- <name><value>GKFollowsBallToCloseGoal.from_GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="2006.0" y="170.0"/></graphics>
+ <name><value>GKFollowsBallToCloseGoal.from_GKInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
  <timed><value>true</value></timed>
@@ -342,8 +342,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKLeavesPosition">
- <graphics><position x="380.0" y="620.0"/></graphics>
- <name><value>GKLeavesPosition</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4055.0" y="170.0"/></graphics>
+ <name><value>GKLeavesPosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>10.0</value></rate>
  <timed><value>true</value></timed>
@@ -351,8 +351,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallMovesAwayFromGK">
- <graphics><position x="300.0" y="700.0"/></graphics>
- <name><value>BallMovesAwayFromGK</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3164.0" y="170.0"/></graphics>
+ <name><value>BallMovesAwayFromGK</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.3</value></rate>
  <timed><value>true</value></timed>
@@ -360,8 +360,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKStartsMoving">
- <graphics><position x="380.0" y="700.0"/></graphics>
- <name><value>GKStartsMoving</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4215.0" y="170.0"/></graphics>
+ <name><value>GKStartsMoving</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>4.0</value></rate>
  <timed><value>true</value></timed>
@@ -369,8 +369,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GameEnds">
- <graphics><position x="300.0" y="780.0"/></graphics>
- <name><value>GameEnds</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4514.0" y="170.0"/></graphics>
+ <name><value>GameEnds</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.000833</value></rate>
  <timed><value>true</value></timed>
@@ -378,8 +378,8 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKLosesSightOfBall">
- <graphics><position x="380.0" y="780.0"/></graphics>
- <name><value>GKLosesSightOfBall</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="3881.0" y="170.0"/></graphics>
+ <name><value>GKLosesSightOfBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.0167</value></rate>
  <timed><value>true</value></timed>
@@ -387,147 +387,817 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKSeesBallAgain">
- <graphics><position x="300.0" y="860.0"/></graphics>
- <name><value>GKSeesBallAgain</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <graphics><position x="4361.0" y="170.0"/></graphics>
+ <name><value>GKSeesBallAgain</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
  <timed><value>true</value></timed>
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
-<arc id="NOT_GKHasBall to OpponentAttacks" source="NOT_GKHasBall" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallInPenaltyArea to OpponentAttacks" source="NOT_BallInPenaltyArea" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInOffGoal to OpponentAttacks" source="BallInOffGoal" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentAttacks to NOT_GKHasBall" source="OpponentAttacks" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentAttacks to BallInPenaltyArea" source="OpponentAttacks" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentAttacks to NOT_BallInOffGoal" source="OpponentAttacks" target="NOT_BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInPenaltyArea to OpponentShoots" source="BallInPenaltyArea" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallStopped to OpponentShoots" source="NOT_BallStopped" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to OpponentShoots" source="NOT_GKHasBall" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallMoving2Goal to OpponentShoots" source="NOT_BallMoving2Goal" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentShoots to BallInPenaltyArea" source="OpponentShoots" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentShoots to NOT_BallStopped" source="OpponentShoots" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentShoots to NOT_GKHasBall" source="OpponentShoots" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentShoots to BallMoving2Goal" source="OpponentShoots" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMoving2Goal to BallReachesCloseGoal" source="BallMoving2Goal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallStopped to BallReachesCloseGoal" source="NOT_BallStopped" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to BallReachesCloseGoal" source="NOT_GKHasBall" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallInCloseGoal to BallReachesCloseGoal" source="NOT_BallInCloseGoal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInPenaltyArea to BallReachesCloseGoal" source="BallInPenaltyArea" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallReachesCloseGoal to BallMoving2Goal" source="BallReachesCloseGoal" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallReachesCloseGoal to NOT_BallStopped" source="BallReachesCloseGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallReachesCloseGoal to NOT_GKHasBall" source="BallReachesCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallReachesCloseGoal to BallInCloseGoal" source="BallReachesCloseGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallReachesCloseGoal to NOT_BallInPenaltyArea" source="BallReachesCloseGoal" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMoving2Goal to BallEntersGoal" source="BallMoving2Goal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallStopped to BallEntersGoal" source="NOT_BallStopped" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to BallEntersGoal" source="NOT_GKHasBall" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallInGoal to BallEntersGoal" source="NOT_BallInGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInCloseGoal to BallEntersGoal" source="BallInCloseGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallEntersGoal to BallMoving2Goal" source="BallEntersGoal" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallEntersGoal to NOT_BallStopped" source="BallEntersGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallEntersGoal to NOT_GKHasBall" source="BallEntersGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallEntersGoal to BallInGoal" source="BallEntersGoal" target="BallInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallEntersGoal to NOT_BallInCloseGoal" source="BallEntersGoal" target="NOT_BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallMoving2Goal to BallClearedFromCloseGoal" source="NOT_BallMoving2Goal" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to BallClearedFromCloseGoal" source="NOT_GKHasBall" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallInPenaltyArea to BallClearedFromCloseGoal" source="NOT_BallInPenaltyArea" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInCloseGoal to BallClearedFromCloseGoal" source="BallInCloseGoal" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallClearedFromCloseGoal to NOT_BallMoving2Goal" source="BallClearedFromCloseGoal" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallClearedFromCloseGoal to NOT_GKHasBall" source="BallClearedFromCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallClearedFromCloseGoal to BallInPenaltyArea" source="BallClearedFromCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallClearedFromCloseGoal to NOT_BallInCloseGoal" source="BallClearedFromCloseGoal" target="NOT_BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallMoving2Goal to BallLeavesPenaltyArea" source="NOT_BallMoving2Goal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to BallLeavesPenaltyArea" source="NOT_GKHasBall" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallInOffGoal to BallLeavesPenaltyArea" source="NOT_BallInOffGoal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInPenaltyArea to BallLeavesPenaltyArea" source="BallInPenaltyArea" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallLeavesPenaltyArea to NOT_BallMoving2Goal" source="BallLeavesPenaltyArea" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallLeavesPenaltyArea to NOT_GKHasBall" source="BallLeavesPenaltyArea" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallLeavesPenaltyArea to BallInOffGoal" source="BallLeavesPenaltyArea" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallLeavesPenaltyArea to NOT_BallInPenaltyArea" source="BallLeavesPenaltyArea" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallStopped to BlockedBallLosesSpeed" source="BallStopped" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMoving2Goal to BlockedBallLosesSpeed" source="BallMoving2Goal" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BlockedBallLosesSpeed to BallStopped" source="BlockedBallLosesSpeed" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BlockedBallLosesSpeed to NOT_BallMoving2Goal" source="BlockedBallLosesSpeed" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to OpponentRecoversBall" source="NOT_GKHasBall" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallStopped to OpponentRecoversBall" source="BallStopped" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentRecoversBall to NOT_GKHasBall" source="OpponentRecoversBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="OpponentRecoversBall to NOT_BallStopped" source="OpponentRecoversBall" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKHasBall to CaughtBallStops" source="GKHasBall" target="CaughtBallStops"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMoving2Goal to CaughtBallStops" source="BallMoving2Goal" target="CaughtBallStops"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="CaughtBallStops to GKHasBall" source="CaughtBallStops" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="CaughtBallStops to NOT_BallMoving2Goal" source="CaughtBallStops" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInGoal to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKInGoal" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to NOT_GKInGoal" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInCloseGoal to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="GKInCloseGoal" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to NOT_GKInCloseGoal" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="NOT_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInOffGoal to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="GKInOffGoal" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to NOT_GKInOffGoal" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="NOT_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInGoal" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInGoal" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInGoal to GKFollowsBallToCloseGoal.from_GKInGoal" source="GKInGoal" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to NOT_GKInGoal" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInPenaltyArea to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="GKInPenaltyArea" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to NOT_GKInPenaltyArea" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="NOT_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInOffGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="GKInOffGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to NOT_GKInOffGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="NOT_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKInGoal to GKLeavesPosition" source="NOT_GKInGoal" target="GKLeavesPosition"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKInPosition to GKLeavesPosition" source="GKInPosition" target="GKLeavesPosition"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKLeavesPosition to NOT_GKInGoal" source="GKLeavesPosition" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKLeavesPosition to NOT_GKInPosition" source="GKLeavesPosition" target="NOT_GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to BallMovesAwayFromGK" source="NOT_GKHasBall" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_BallStopped to BallMovesAwayFromGK" source="NOT_BallStopped" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKClose2Ball to BallMovesAwayFromGK" source="GKClose2Ball" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMovesAwayFromGK to NOT_GKHasBall" source="BallMovesAwayFromGK" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMovesAwayFromGK to NOT_BallStopped" source="BallMovesAwayFromGK" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMovesAwayFromGK to NOT_GKClose2Ball" source="BallMovesAwayFromGK" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMoving2Goal to GKStartsMoving" source="BallMoving2Goal" target="GKStartsMoving"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKStopped to GKStartsMoving" source="GKStopped" target="GKStartsMoving"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKStartsMoving to BallMoving2Goal" source="GKStartsMoving" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKStartsMoving to NOT_GKStopped" source="GKStartsMoving" target="NOT_GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GameStart to GameEnds" source="GameStart" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GameOver to GameEnds" source="NOT_GameOver" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GameEnds to GameStart" source="GameEnds" target="GameStart"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GameEnds to GameOver" source="GameEnds" target="GameOver"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKHasBall to GKLosesSightOfBall" source="NOT_GKHasBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKSeeBall to GKLosesSightOfBall" source="GKSeeBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKLosesSightOfBall to NOT_GKHasBall" source="GKLosesSightOfBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKLosesSightOfBall to NOT_GKSeeBall" source="GKLosesSightOfBall" target="NOT_GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="NOT_GKSeeBall to GKSeesBallAgain" source="NOT_GKSeeBall" target="GKSeesBallAgain"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="GKSeesBallAgain to GKSeeBall" source="GKSeesBallAgain" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="NOT_GKHasBall to OpponentAttacks" source="NOT_GKHasBall" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3526.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="95.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallInPenaltyArea to OpponentAttacks" source="NOT_BallInPenaltyArea" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1174.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1165.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="89.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInOffGoal to OpponentAttacks" source="BallInOffGoal" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="103.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="100.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="71.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentAttacks to NOT_GKHasBall" source="OpponentAttacks" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="83.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="95.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3526.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentAttacks to BallInPenaltyArea" source="OpponentAttacks" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="83.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="83.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="995.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1007.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentAttacks to NOT_BallInOffGoal" source="OpponentAttacks" target="NOT_BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="83.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="77.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="239.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="242.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallInPenaltyArea to OpponentShoots" source="BallInPenaltyArea" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1007.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1019.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3021.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3033.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallStopped to OpponentShoots" source="NOT_BallStopped" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3274.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3274.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3039.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3033.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to OpponentShoots" source="NOT_GKHasBall" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3541.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3045.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3033.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallMoving2Goal to OpponentShoots" source="NOT_BallMoving2Goal" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2968.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2968.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3033.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3033.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentShoots to BallInPenaltyArea" source="OpponentShoots" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3033.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3021.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1019.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1007.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentShoots to NOT_BallStopped" source="OpponentShoots" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3033.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3039.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3274.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3274.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentShoots to NOT_GKHasBall" source="OpponentShoots" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3033.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3045.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3541.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentShoots to BallMoving2Goal" source="OpponentShoots" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3033.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3027.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2812.6" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2815.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallMoving2Goal to BallReachesCloseGoal" source="BallMoving2Goal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2815.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2807.8" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="797.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="793.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallStopped to BallReachesCloseGoal" source="NOT_BallStopped" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3274.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3268.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="801.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="793.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to BallReachesCloseGoal" source="NOT_GKHasBall" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3538.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="805.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="793.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallInCloseGoal to BallReachesCloseGoal" source="NOT_BallInCloseGoal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="826.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="832.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="785.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="793.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInPenaltyArea to BallReachesCloseGoal" source="BallInPenaltyArea" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1007.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1005.2857142857143" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="789.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="793.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallReachesCloseGoal to BallMoving2Goal" source="BallReachesCloseGoal" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="793.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="797.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2807.8" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2815.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallReachesCloseGoal to NOT_BallStopped" source="BallReachesCloseGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="793.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="801.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3268.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3274.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallReachesCloseGoal to NOT_GKHasBall" source="BallReachesCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="793.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="805.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3538.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallReachesCloseGoal to BallInCloseGoal" source="BallReachesCloseGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="793.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="781.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="670.6" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="673.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallReachesCloseGoal to NOT_BallInPenaltyArea" source="BallReachesCloseGoal" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="793.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="793.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1183.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1174.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallMoving2Goal to BallEntersGoal" source="BallMoving2Goal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2815.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2803.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="651.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="647.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallStopped to BallEntersGoal" source="NOT_BallStopped" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3274.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3262.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="655.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="647.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to BallEntersGoal" source="NOT_GKHasBall" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3535.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="659.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="647.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallInGoal to BallEntersGoal" source="NOT_BallInGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="527.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="527.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="639.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="647.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInCloseGoal to BallEntersGoal" source="BallInCloseGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="673.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="665.8" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="643.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="647.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallEntersGoal to BallMoving2Goal" source="BallEntersGoal" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="647.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="651.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2803.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2815.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallEntersGoal to NOT_BallStopped" source="BallEntersGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="647.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="655.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3262.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3274.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallEntersGoal to NOT_GKHasBall" source="BallEntersGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="647.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="659.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3535.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallEntersGoal to BallInGoal" source="BallEntersGoal" target="BallInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="647.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="635.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="409.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="409.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallEntersGoal to NOT_BallInCloseGoal" source="BallEntersGoal" target="NOT_BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="647.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="647.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="826.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="826.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallMoving2Goal to BallClearedFromCloseGoal" source="NOT_BallMoving2Goal" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2968.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2962.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="438.2" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="431.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to BallClearedFromCloseGoal" source="NOT_GKHasBall" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3532.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="443.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="431.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallInPenaltyArea to BallClearedFromCloseGoal" source="NOT_BallInPenaltyArea" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1174.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1177.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="433.4" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="431.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInCloseGoal to BallClearedFromCloseGoal" source="BallInCloseGoal" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="673.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="661.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="419.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="431.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallClearedFromCloseGoal to NOT_BallMoving2Goal" source="BallClearedFromCloseGoal" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="431.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="438.2" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2962.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2968.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallClearedFromCloseGoal to NOT_GKHasBall" source="BallClearedFromCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="431.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="443.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3532.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallClearedFromCloseGoal to BallInPenaltyArea" source="BallClearedFromCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="431.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="428.6" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1001.8571428571429" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1007.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallClearedFromCloseGoal to NOT_BallInCloseGoal" source="BallClearedFromCloseGoal" target="NOT_BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="431.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="423.8" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="820.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="826.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallMoving2Goal to BallLeavesPenaltyArea" source="NOT_BallMoving2Goal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2968.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2956.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="243.2" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="236.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to BallLeavesPenaltyArea" source="NOT_GKHasBall" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3529.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="248.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="236.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallInOffGoal to BallLeavesPenaltyArea" source="NOT_BallInOffGoal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="242.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="245.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="228.8" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="236.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInPenaltyArea to BallLeavesPenaltyArea" source="BallInPenaltyArea" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1007.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="998.4285714285714" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="233.6" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="236.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallLeavesPenaltyArea to NOT_BallMoving2Goal" source="BallLeavesPenaltyArea" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="236.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="243.2" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2956.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2968.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallLeavesPenaltyArea to NOT_GKHasBall" source="BallLeavesPenaltyArea" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="236.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="248.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3529.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallLeavesPenaltyArea to BallInOffGoal" source="BallLeavesPenaltyArea" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="236.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="224.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="106.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="103.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallLeavesPenaltyArea to NOT_BallInPenaltyArea" source="BallLeavesPenaltyArea" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="236.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="238.4" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1171.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1174.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallStopped to BlockedBallLosesSpeed" source="BallStopped" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3149.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3152.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3554.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3548.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallMoving2Goal to BlockedBallLosesSpeed" source="BallMoving2Goal" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2815.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2817.4" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3542.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3548.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BlockedBallLosesSpeed to BallStopped" source="BlockedBallLosesSpeed" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3548.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3554.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3152.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3149.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BlockedBallLosesSpeed to NOT_BallMoving2Goal" source="BlockedBallLosesSpeed" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3548.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3548.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2974.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2968.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to OpponentRecoversBall" source="NOT_GKHasBall" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3547.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3366.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3360.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallStopped to OpponentRecoversBall" source="BallStopped" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3149.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3146.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3354.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3360.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentRecoversBall to NOT_GKHasBall" source="OpponentRecoversBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3360.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3366.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3547.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="OpponentRecoversBall to NOT_BallStopped" source="OpponentRecoversBall" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3360.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3360.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3286.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3274.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKHasBall to CaughtBallStops" source="GKHasBall" target="CaughtBallStops"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3427.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3427.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3749.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3743.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallMoving2Goal to CaughtBallStops" source="BallMoving2Goal" target="CaughtBallStops"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2815.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2822.2" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3737.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3743.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="CaughtBallStops to GKHasBall" source="CaughtBallStops" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3743.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3749.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3427.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3427.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="CaughtBallStops to NOT_BallMoving2Goal" source="CaughtBallStops" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3743.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3743.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2980.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2968.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2245.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2249.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2368.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2356.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1007.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1012.1428571428571" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2344.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2356.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1828.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1831.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2353.6" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2356.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKInGoal to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKInGoal" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2009.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2012.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2358.4" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2356.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2356.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2368.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2249.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2245.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2356.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2344.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1012.1428571428571" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1007.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2356.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2348.8" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1678.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1675.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to NOT_GKInGoal" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2356.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2363.2" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2113.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2113.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2245.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2237.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1356.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1344.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1007.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1008.7142857142857" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1332.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1344.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1828.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1825.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1351.2" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1344.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKInCloseGoal to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="GKInCloseGoal" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1369.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1366.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1336.8" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1344.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1344.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1356.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2237.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2245.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1344.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1332.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1008.7142857142857" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1007.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1344.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1346.4" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1672.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1675.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to NOT_GKInCloseGoal" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="NOT_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1344.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1341.6" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1505.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1508.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2245.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2253.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2686.4" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2684.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1007.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1015.5714285714286" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2672.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2684.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1828.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1837.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2681.6" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2684.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKInOffGoal to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="GKInOffGoal" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2537.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2540.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2691.2" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2684.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2684.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2686.4" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2253.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2245.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2684.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2672.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1015.5714285714286" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1007.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2684.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2676.8" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1684.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1675.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to NOT_GKInOffGoal" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="NOT_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2684.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2696.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2665.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2662.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2245.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2241.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1719.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1707.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInGoal" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="673.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="680.2" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1695.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1707.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInGoal" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1508.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1511.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1704.6" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1707.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKInGoal to GKFollowsBallToCloseGoal.from_GKInGoal" source="GKInGoal" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2009.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2006.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="1709.4" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="1707.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1707.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1719.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2241.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2245.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1707.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1695.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="680.2" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="673.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1707.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1699.8" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1372.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1369.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInGoal to NOT_GKInGoal" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1707.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="1714.2" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2107.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2113.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2245.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2233.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="993.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="981.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="673.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="675.4" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="969.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="981.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1508.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1499.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="978.6" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="981.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKInPenaltyArea to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="GKInPenaltyArea" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1675.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1666.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="983.4" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="981.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="981.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="993.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2233.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2245.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="981.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="969.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="675.4" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="673.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="981.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="973.8" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1360.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1369.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to NOT_GKInPenaltyArea" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="NOT_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="981.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="988.2" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1819.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1828.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2245.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2245.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2023.4" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2021.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="673.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="685.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2009.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2021.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1508.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="1517.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2018.6" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2021.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKInOffGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="GKInOffGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2537.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2534.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="2028.2" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="2021.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2021.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2023.4" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2245.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2245.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2021.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2009.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="685.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="673.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2021.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2013.8" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="1378.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="1369.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to NOT_GKInOffGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="NOT_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2021.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="2033.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2659.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2662.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKInGoal to GKLeavesPosition" source="NOT_GKInGoal" target="GKLeavesPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2113.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2119.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="4064.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="4070.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKInPosition to GKLeavesPosition" source="GKInPosition" target="GKLeavesPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3677.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3677.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="4070.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="4070.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKLeavesPosition to NOT_GKInGoal" source="GKLeavesPosition" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4070.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="4064.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2119.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2113.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKLeavesPosition to NOT_GKInPosition" source="GKLeavesPosition" target="NOT_GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4070.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="4076.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3809.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3809.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to BallMovesAwayFromGK" source="NOT_GKHasBall" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3544.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3188.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3179.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_BallStopped to BallMovesAwayFromGK" source="NOT_BallStopped" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3274.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3280.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3182.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3179.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKClose2Ball to BallMovesAwayFromGK" source="GKClose2Ball" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2245.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2257.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3170.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3179.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="BallMovesAwayFromGK to NOT_GKHasBall" source="BallMovesAwayFromGK" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3179.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3188.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3544.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallMovesAwayFromGK to NOT_BallStopped" source="BallMovesAwayFromGK" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3179.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3182.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3280.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3274.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallMovesAwayFromGK to NOT_GKClose2Ball" source="BallMovesAwayFromGK" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3179.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3176.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2377.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2377.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="BallMoving2Goal to GKStartsMoving" source="BallMoving2Goal" target="GKStartsMoving"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2815.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2827.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="4224.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="4230.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKStopped to GKStartsMoving" source="GKStopped" target="GKStartsMoving"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4219.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="4219.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="4230.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="4230.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKStartsMoving to BallMoving2Goal" source="GKStartsMoving" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4230.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="4224.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="2827.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2815.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKStartsMoving to NOT_GKStopped" source="GKStartsMoving" target="NOT_GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4230.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="4236.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="4330.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="4330.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GameStart to GameEnds" source="GameStart" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4469.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="4469.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="4523.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="4529.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GameOver to GameEnds" source="NOT_GameOver" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4823.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="4823.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="4535.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="4529.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GameEnds to GameStart" source="GameEnds" target="GameStart"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4529.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="4523.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="4469.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="4469.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GameEnds to GameOver" source="GameEnds" target="GameOver"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4529.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="4529.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="4719.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="4719.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to GKLosesSightOfBall" source="NOT_GKHasBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3550.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3890.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3896.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKSeeBall to GKLosesSightOfBall" source="GKSeeBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3969.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3966.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="3896.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="3896.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKLosesSightOfBall to NOT_GKHasBall" source="GKLosesSightOfBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3896.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3890.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3550.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3538.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="GKLosesSightOfBall to NOT_GKSeeBall" source="GKLosesSightOfBall" target="NOT_GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3896.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="3902.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="4077.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="4080.0" y="75.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKSeeBall to GKSeesBallAgain" source="NOT_GKSeeBall" target="GKSeesBallAgain"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4080.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="4083.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="4379.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="4376.0" y="185.0" curvePoint="false"/>
+</arc>
+<arc id="GKSeesBallAgain to GKSeeBall" source="GKSeesBallAgain" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="4376.0" y="185.0" curvePoint="false"/>
+ <arcpath id="001" x="4373.0" y="162.0" curvePoint="false"/>
+ <arcpath id="002" x="3972.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3969.0" y="75.0" curvePoint="false"/>
+</arc>
 </net>
 </pnml>

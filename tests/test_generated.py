@@ -19,7 +19,7 @@ def _targets() -> list[list[str]]:
 
 @pytest.mark.parametrize("target", _targets(), ids=" ".join)
 def test_generated_is_up_to_date(target: list[str], tmp_path: Path) -> None:
-    result = run_gkdsl("compile", *target, "-o", tmp_path, "--format", "pipe,pnml,dot",
+    result = run_gkdsl("compile", *target, "-o", tmp_path, "--format", "pipe,pnml,dot,svg",
                        "--layers")
     assert result.returncode == 0, result.stderr
     written = sorted(p.name for p in tmp_path.iterdir())
@@ -33,7 +33,7 @@ def test_generated_is_up_to_date(target: list[str], tmp_path: Path) -> None:
 def test_no_orphans_in_generated(tmp_path: Path) -> None:
     """Every file in generated/ comes from a target (or is an experiment output)."""
     for target in _targets():
-        run_gkdsl("compile", *target, "-o", tmp_path, "--format", "pipe,pnml,dot", "--layers")
+        run_gkdsl("compile", *target, "-o", tmp_path, "--format", "pipe,pnml,dot,svg", "--layers")
     expected = {p.name for p in tmp_path.iterdir()} | {"targets.txt"}
     present = {p.name for p in GENERATED.iterdir() if p.is_file()}
     assert present - expected == set()

@@ -38,7 +38,7 @@ def register(sub: SubParsers) -> None:
     c.add_argument("-o", "--output", type=Path, default=Path("."), help="output directory")
     c.add_argument("--root", help="task to build instead of the spec's root")
     c.add_argument("--format", type=_formats, default=(Format.PIPE, Format.PNML),
-                   help="comma-separated: pipe, pnml, dot (default pipe,pnml)")
+                   help="comma-separated: pipe, pnml, dot, svg (default pipe,pnml)")
     c.add_argument("--layers", action="store_true", help="also write each layer's net")
     c.add_argument("--werror", action="store_true", help="treat warnings as errors")
     add_set_flag(c)

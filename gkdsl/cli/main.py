@@ -9,7 +9,7 @@ import os
 import sys
 from collections.abc import Sequence
 
-from gkdsl.cli import analyze, check, compile, explain, learn, simulate, sweep
+from gkdsl.cli import analyze, check, compile, draw, explain, learn, simulate, sweep
 from gkdsl.cli.common import (
     COMMAND_LINE,
     EXIT_BAD_INPUT,
@@ -22,7 +22,7 @@ from gkdsl.cli.common import (
 from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache, emit
 
 # The commands, in the order `gkdsl --help` lists them.
-COMMANDS = (compile, explain, check, analyze, simulate, sweep, learn)
+COMMANDS = (compile, draw, explain, check, analyze, simulate, sweep, learn)
 
 
 def build_parser() -> Parser:
