@@ -15,8 +15,9 @@ from dataclasses import dataclass
 
 import igraph
 
-# Barycentre sweeps; more changed nothing on the goalkeeper nets, fewer lost crossings.
-SWEEPS = 30
+# Barycentre sweeps: 10, 30, 100 and 300 gave the same crossings on every goalkeeper
+# net and layer; the rows (rank.py) decide more than the sweeps do.
+SWEEPS = 10
 
 
 @dataclass(frozen=True)
