@@ -61,8 +61,9 @@ def _file_net(args: argparse.Namespace) -> Net:
     if args.set:
         raise GkError(cli_error("--set applies to .gk specs, not to PNML files", "--set"))
     net = read_pnml(args.target)
-    nodes = (*net.places, *net.transitions)
-    if args.relayout or any(n.position is None for n in nodes):
+    unplaced = [p.id for p in net.places if p.position is None]
+    unplaced += [t.id for t in net.transitions if t.position is None]
+    if args.relayout or unplaced:
         net = layout(net)
     return net
 

@@ -86,6 +86,16 @@ def _close(a: tuple[float, float], b: tuple[float, float]) -> bool:
     return min(max(a), max(b)) > max(min(a), min(b))
 
 
+def _crowded(stretches: list[tuple[float, float, int]]) -> set[int]:
+    """The links whose stretch would look like one with another's."""
+    out: set[int] = set()
+    for n, (a0, a1, i) in enumerate(stretches):
+        for b0, b1, j in stretches[n + 1:]:
+            if _close((a0, a1), (b0, b1)):
+                out.update((i, j))
+    return out
+
+
 def _tracks(ordering: Ordering, rank: dict[str, int],
             xs: list[list[float]]) -> dict[tuple[int, int], int]:
     """(link, gap) -> its level track, for each long, nearly level stretch that
@@ -100,9 +110,7 @@ def _tracks(ordering: Ordering, rank: dict[str, int],
     tracks = {}
     for gap, stretches in flats.items():
         stretches.sort()
-        crowded = {i for n, (a0, a1, i) in enumerate(stretches)
-                   for b0, b1, j in stretches[n + 1:] if _close((a0, a1), (b0, b1))
-                   for i in (i, j)} if len(stretches) <= CROWD else {i for *_, i in stretches}
+        crowded = _crowded(stretches) if len(stretches) <= CROWD else {i for *_, i in stretches}
         for j, (*_, i) in enumerate(s for s in stretches if s[2] in crowded):
             tracks[(i, gap)] = j
     return tracks
