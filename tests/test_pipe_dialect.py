@@ -115,8 +115,20 @@ def test_ids_read_well(pipe_file: Path) -> None:
 
 @pytest.mark.skipif(not os.environ.get("GKDSL_PIPE_READ"),
                     reason="set GKDSL_PIPE_READ to a PIPE 5 reader command to run")
-def test_pipe_5_reader_loads_it(pipe_file: Path) -> None:
-    """With PIPE 5 built beside the project, its own reader loads the file."""
+@pytest.mark.parametrize("root", TARGETS, ids=lambda t: " ".join(t) or "GKTask")
+def test_pipe_5_reader_loads_it(root: list[str], tmp_path: Path) -> None:
+    """With PIPE 5 built beside the project, its own reader loads every file, the full
+    net's and each layer's, with the right counts and every arc's bend points."""
+    result = run_gkdsl("compile", "specs/goalkeeper.gk", *root, "-o", tmp_path,
+                       "--format", "pipe", "--layers")
+    assert result.returncode == 0, result.stderr
+    files = sorted(tmp_path.glob("*.pipe.xml"))
+    assert len(files) == 4
+    for path in files:
+        _pipe_5_reads(path)
+
+
+def _pipe_5_reads(pipe_file: Path) -> None:
     result = subprocess.run([os.environ["GKDSL_PIPE_READ"], str(pipe_file)],
                             capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert result.returncode == 0, result.stdout + result.stderr
@@ -125,3 +137,12 @@ def test_pipe_5_reader_loads_it(pipe_file: Path) -> None:
     assert f"places: {len(net.findall('place'))}" in result.stdout
     assert f"transitions: {len(net.findall('transition'))}" in result.stdout
     assert f"arcs: {len(net.findall('arc'))}" in result.stdout
+    # PIPE keeps every <arcpath> but the first and the last, which are the arc's ends
+    read = {}
+    for line in result.stdout.splitlines():
+        if line.startswith("arcpoints "):
+            arc_id, count = line.removeprefix("arcpoints ").rsplit(" ", 1)
+            read[arc_id] = int(count)
+    written = {a.get("id"): max(len(a.findall("arcpath")) - 2, 0) for a in net.findall("arc")}
+    assert any(written.values()), f"{pipe_file.name}: no arc bends"
+    assert {k: v for k, v in read.items() if v} == {k: v for k, v in written.items() if v}
