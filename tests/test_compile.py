@@ -12,6 +12,7 @@ import pytest
 from util import DATA, ROOT, run_gkdsl
 
 from gkdsl.compile.emit import Format, render
+from gkdsl.compile.layout import layout
 from gkdsl.compile.pipeline import compile_spec
 from gkdsl.language import ir
 from gkdsl.net.model import Kind, Layer, Net
@@ -178,7 +179,7 @@ def _too_close(net: Net) -> list[tuple[str, str, float]]:
 def test_no_two_nodes_overlap(root: str | None) -> None:
     unit = compile_spec(GOALKEEPER, root=root)
     assert unit.net is not None and unit.layers is not None
-    for net in (unit.net, *unit.layers.all()):
+    for net in (unit.net, *(layout(n) for n in unit.layers.all())):
         assert _too_close(net) == []
         assert all(n.position is not None and n.position[0] >= 0 and n.position[1] >= 0
                    for n in (*net.places, *net.transitions))

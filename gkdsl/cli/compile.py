@@ -66,6 +66,7 @@ def _on_command_line(d: Diagnostic, args: argparse.Namespace) -> Diagnostic:
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.cli.output import write_all
     from gkdsl.compile.emit import render as render_net
+    from gkdsl.compile.layout import layout
     from gkdsl.compile.pipeline import compile_spec
 
     try:
@@ -77,7 +78,8 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     assert unit.net is not None and unit.layers is not None
     nets = [(unit.stem, unit.net)]
     if args.layers:
-        nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", n) for n in unit.layers.all()]
+        nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", layout(n))
+                 for n in unit.layers.all()]
     files = {args.output / f"{stem}{fmt.suffix}": render_net(net, fmt)
              for stem, net in nets for fmt in args.format}
     write_all(files)

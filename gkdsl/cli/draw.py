@@ -48,7 +48,9 @@ def _spec_net(args: argparse.Namespace, sources: SourceCache) -> Net | None:
     assert unit.net is not None and unit.layers is not None
     if args.layer is None:
         return unit.net
-    return {n.name.rsplit(".", 1)[-1]: n for n in unit.layers.all()}[args.layer]
+    from gkdsl.compile.layout import layout
+
+    return layout({n.name.rsplit(".", 1)[-1]: n for n in unit.layers.all()}[args.layer])
 
 
 def _file_net(args: argparse.Namespace) -> Net:

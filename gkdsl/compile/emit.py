@@ -60,11 +60,21 @@ def _iso_offset(offset: tuple[float, float]) -> Markup:
     return Markup(f'<graphics><offset x="{_num(offset[0])}" y="{_num(offset[1])}"/></graphics>')
 
 
-def _arcpath(arc: Arc, net: Net) -> list[tuple[float, float]]:
-    """PIPE's <arcpath>: the source's centre, the bend points, the target's centre."""
-    if not arc.points:
-        return []
-    return [centre(net, arc.source), *arc.points, centre(net, arc.target)]
+def _arcpath(arc: Arc, net: Net) -> Markup:
+    """PIPE's <arcpath>s: the source's centre, the bend points, the target's centre.
+
+    Numbers only, so nothing to escape; built here, not in the template, because a
+    large net has hundreds of thousands of them."""
+    path = [centre(net, arc.source), *arc.points, centre(net, arc.target)]
+    return Markup("\n".join(
+        f' <arcpath id="{i:03d}" x="{_num(x)}" y="{_num(y)}" curvePoint="false"/>'
+        for i, (x, y) in enumerate(path)))
+
+
+def _iso_points(points: tuple[tuple[float, float], ...]) -> Markup:
+    """An ISO arc's bend points, in order (numbers only: nothing to escape)."""
+    inner = "".join(f'<position x="{_num(x)}" y="{_num(y)}"/>' for x, y in points)
+    return Markup(f"<graphics>{inner}</graphics>")
 
 
 def _dotid(text: str) -> str:
@@ -86,7 +96,7 @@ def _xml_env() -> Environment:
     """The XML templates escape every value; origins are already markup."""
     env = _env().overlay(autoescape=True)
     env.filters["origin"] = lambda o: Markup(_origin(o))
-    env.filters.update(iso_offset=_iso_offset, arcpath=_arcpath)
+    env.filters.update(iso_offset=_iso_offset, arcpath=_arcpath, iso_points=_iso_points)
     return env
 
 

@@ -62,9 +62,11 @@ def merge_pass(u: Unit) -> Unit:
 
 
 def layout_pass(u: Unit) -> Unit:
-    assert u.net is not None and u.layers is not None
-    laid = Layers(u.layers.root, *(layout(n) for n in u.layers.all()))
-    return replace(u, net=layout(u.net), layers=laid)
+    """The full net's drawing. The layer nets are laid out where they are written
+    (``compile --layers``, ``draw --layer``): a compile that writes only the full net
+    does not pay for three more layouts."""
+    assert u.net is not None
+    return replace(u, net=layout(u.net))
 
 
 def _net_name(spec: ir.Spec, root: str) -> str:

@@ -122,22 +122,37 @@ def routes(ordering: Ordering, rank: dict[str, int],
     row pitch they need (taller when a gap holds many level tracks)."""
     xs = _columns(ordering, rank, cols)
     tracks = _tracks(ordering, rank, xs)
+    on_tracks = {i for i, _ in tracks}
     busiest = max(tracks.values(), default=-1) + 1
     pitch = max(ROW, BELOW - ABOVE + TRACK * (busiest + 1))
     out = []
     for i, link in enumerate(ordering.links):
         top, bottom = rank[link.upper], rank[link.lower]
-        points: list[Point] = [(xs[i][0], row_top(top, pitch) + BELOW)]
-        for k, row in enumerate(range(top + 1, bottom + 1)):
-            track = tracks.get((i, row - 1))
-            if track is not None:
-                level = row_top(row - 1, pitch) + BELOW + TRACK * (track + 1)
-                points += [(xs[i][k], level), (xs[i][k + 1], level)]
-            points.append((xs[i][k + 1], row_top(row, pitch) + ABOVE))
-            if row < bottom:
-                points.append((xs[i][k + 1], row_top(row, pitch) + BELOW))
+        x = xs[i]
+        if i in on_tracks:
+            out.append(_with_tracks(i, x, top, bottom, tracks, pitch))
+            continue
+        points: list[Point] = [(x[0], row_top(top, pitch) + BELOW)]
+        for k in range(1, bottom - top):  # straight down each row the link passes
+            y = row_top(top + k, pitch)
+            points += [(x[k], y + ABOVE), (x[k], y + BELOW)]
+        points.append((x[-1], row_top(bottom, pitch) + ABOVE))
         out.append(tuple(points))
     return out, pitch
+
+
+def _with_tracks(i: int, x: list[float], top: int, bottom: int,
+                 tracks: dict[tuple[int, int], int], pitch: float) -> tuple[Point, ...]:
+    points: list[Point] = [(x[0], row_top(top, pitch) + BELOW)]
+    for k, row in enumerate(range(top + 1, bottom + 1)):
+        track = tracks.get((i, row - 1))
+        if track is not None:
+            level = row_top(row - 1, pitch) + BELOW + TRACK * (track + 1)
+            points += [(x[k], level), (x[k + 1], level)]
+        points.append((x[k + 1], row_top(row, pitch) + ABOVE))
+        if row < bottom:
+            points.append((x[k + 1], row_top(row, pitch) + BELOW))
+    return tuple(points)
 
 
 __all__ = ["label_offset", "note", "routes"]
