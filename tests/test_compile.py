@@ -12,7 +12,7 @@ import pytest
 from util import DATA, ROOT, run_gkdsl
 
 from gkdsl.compile.emit import Format, render
-from gkdsl.compile.layout import layout
+from gkdsl.compile.layout.engine import layout
 from gkdsl.compile.pipeline import compile_spec
 from gkdsl.language import ir
 from gkdsl.net.model import Kind, Layer, Net

@@ -10,7 +10,7 @@ import pytest
 from geometry import read_pipe
 from util import ROOT, run_gkdsl
 
-from gkdsl.net.pnml_read import read_pnml
+from gkdsl.net.pnml.read import read_pnml
 
 SVG = "{http://www.w3.org/2000/svg}"
 ROOTS = [[], ["--root", "LeaveGoal"], ["--root", "BallInterception"]]

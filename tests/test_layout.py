@@ -24,10 +24,10 @@ from geometry import (
 from util import ROOT, run_gkdsl
 
 from gkdsl.compile.emit import Format, render
-from gkdsl.compile.layout import layout
+from gkdsl.compile.layout.engine import layout
 from gkdsl.compile.pipeline import compile_spec
 from gkdsl.net.model import Arc, Kind, Net, Place, Transition
-from gkdsl.net.pnml_read import read_pnml
+from gkdsl.net.pnml.read import read_pnml
 
 ROOTS = [[], ["--root", "LeaveGoal"], ["--root", "BallInterception"]]
 FILES = ["", ".coordinator", ".executor", ".environment"]

@@ -66,7 +66,7 @@ def _on_command_line(d: Diagnostic, args: argparse.Namespace) -> Diagnostic:
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.cli.output import write_all
     from gkdsl.compile.emit import render as render_net
-    from gkdsl.compile.layout import layout
+    from gkdsl.compile.layout.engine import layout
     from gkdsl.compile.pipeline import compile_spec
 
     try:

@@ -48,14 +48,14 @@ def _spec_net(args: argparse.Namespace, sources: SourceCache) -> Net | None:
     assert unit.net is not None and unit.layers is not None
     if args.layer is None:
         return unit.net
-    from gkdsl.compile.layout import layout
+    from gkdsl.compile.layout.engine import layout
 
     return layout({n.name.rsplit(".", 1)[-1]: n for n in unit.layers.all()}[args.layer])
 
 
 def _file_net(args: argparse.Namespace) -> Net:
-    from gkdsl.compile.layout import layout
-    from gkdsl.net.pnml_read import read_pnml
+    from gkdsl.compile.layout.engine import layout
+    from gkdsl.net.pnml.read import read_pnml
 
     for flag, value in (("--root", args.root), ("--layer", args.layer)):
         if value is not None:

@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from gkdsl.compile.layers import Layers, build_layers
-from gkdsl.compile.layout import layout
+from gkdsl.compile.layout.engine import layout
 from gkdsl.compile.merge import merge
 from gkdsl.language import ast, ir
 from gkdsl.language.parse import parse

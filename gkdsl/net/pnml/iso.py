@@ -11,10 +11,11 @@ from typing import TypeVar
 
 from gkdsl.net.model import Kind, Layer, Net, Origin, Place, Server, Transition
 from gkdsl.net.pnml.draft import Draft, Ids
-from gkdsl.net.pnml.graphics import iso_bends, name_offset
 from gkdsl.net.pnml.values import (
     arc_ends,
     bad,
+    iso_bends,
+    name_offset,
     natural,
     node_id_of,
     position_of,

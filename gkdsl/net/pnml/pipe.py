@@ -13,14 +13,15 @@ from pathlib import Path
 
 from gkdsl.net.model import Kind, Net, Place, Server, Transition
 from gkdsl.net.pnml.draft import Draft, Ids
-from gkdsl.net.pnml.graphics import name_offset, pipe_bends
 from gkdsl.net.pnml.values import (
     NUM,
     NUMBER,
     arc_ends,
     bad,
     boolean,
+    name_offset,
     natural,
+    pipe_bends,
     position_of,
     rate_of,
 )
