@@ -171,25 +171,25 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameStart">
- <graphics><position x="5638.0" y="170.0"/></graphics>
+ <graphics><position x="68.0" y="3038.0"/></graphics>
  <name><value>predicate.GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameStart">
- <graphics><position x="5749.0" y="170.0"/></graphics>
+ <graphics><position x="495.0" y="3038.0"/></graphics>
  <name><value>predicate.NOT_GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameOver">
- <graphics><position x="5888.0" y="170.0"/></graphics>
+ <graphics><position x="179.0" y="3038.0"/></graphics>
  <name><value>predicate.GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameOver">
- <graphics><position x="5992.0" y="170.0"/></graphics>
+ <graphics><position x="283.0" y="3038.0"/></graphics>
  <name><value>predicate.NOT_GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -207,235 +207,235 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.CloseTheShotAngle">
- <graphics><position x="12055.0" y="1380.0"/></graphics>
+ <graphics><position x="11569.0" y="1380.0"/></graphics>
  <name><value>action.CloseTheShotAngle</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.KickBall">
- <graphics><position x="12082.0" y="1710.0"/></graphics>
+ <graphics><position x="11606.0" y="1710.0"/></graphics>
  <name><value>action.KickBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.CatchBall">
- <graphics><position x="12235.0" y="1710.0"/></graphics>
+ <graphics><position x="11769.0" y="1710.0"/></graphics>
  <name><value>action.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.DefendOnGoalLine">
- <graphics><position x="12575.0" y="1380.0"/></graphics>
+ <graphics><position x="12089.0" y="1380.0"/></graphics>
  <name><value>action.DefendOnGoalLine</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Go2HomePosition">
- <graphics><position x="11795.0" y="940.0"/></graphics>
+ <graphics><position x="11309.0" y="940.0"/></graphics>
  <name><value>action.Go2HomePosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.GoTowardsTheBall">
- <graphics><position x="12155.0" y="720.0"/></graphics>
+ <graphics><position x="11664.0" y="720.0"/></graphics>
  <name><value>action.GoTowardsTheBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="task.BallInterception">
- <graphics><position x="9775.0" y="60.0"/></graphics>
+ <graphics><position x="9289.0" y="60.0"/></graphics>
  <name><value>task.BallInterception</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.begin">
- <graphics><position x="13835.0" y="60.0"/></graphics>
+ <graphics><position x="13349.0" y="60.0"/></graphics>
  <name><value>BallInterception.begin</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="plan.done">
- <graphics><position x="9975.0" y="2920.0"/></graphics>
+ <graphics><position x="9489.0" y="2920.0"/></graphics>
  <name><value>plan.done</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.end">
- <graphics><position x="11735.0" y="2700.0"/></graphics>
+ <graphics><position x="11249.0" y="2700.0"/></graphics>
  <name><value>BallInterception.end</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.loop">
- <graphics><position x="12495.0" y="2480.0"/></graphics>
+ <graphics><position x="12009.0" y="2480.0"/></graphics>
  <name><value>BallInterception.loop</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.when.BallInPenaltyArea.held">
- <graphics><position x="11895.0" y="500.0"/></graphics>
+ <graphics><position x="11409.0" y="500.0"/></graphics>
  <name><value>BallInterception.when.BallInPenaltyArea.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.LeaveOrStay.T0.taken">
- <graphics><position x="9975.0" y="720.0"/></graphics>
+ <graphics><position x="9489.0" y="720.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T0.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="task.LeaveGoal">
- <graphics><position x="9895.0" y="940.0"/></graphics>
+ <graphics><position x="9409.0" y="940.0"/></graphics>
  <name><value>task.LeaveGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.begin">
- <graphics><position x="10955.0" y="940.0"/></graphics>
+ <graphics><position x="10469.0" y="940.0"/></graphics>
  <name><value>LeaveGoal.begin</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.end">
- <graphics><position x="11595.0" y="2260.0"/></graphics>
+ <graphics><position x="11109.0" y="2260.0"/></graphics>
  <name><value>LeaveGoal.end</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.loop">
- <graphics><position x="11715.0" y="2040.0"/></graphics>
+ <graphics><position x="11229.0" y="2040.0"/></graphics>
  <name><value>LeaveGoal.loop</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.when.NOT_GKClose2Ball.held">
- <graphics><position x="11315.0" y="1160.0"/></graphics>
+ <graphics><position x="10829.0" y="1160.0"/></graphics>
  <name><value>LeaveGoal.when.NOT_GKClose2Ball.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.CloseTheShotAngle.running">
- <graphics><position x="11675.0" y="1380.0"/></graphics>
+ <graphics><position x="11189.0" y="1380.0"/></graphics>
  <name><value>LeaveGoal.CloseTheShotAngle.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.when.GKClose2Ball.held">
- <graphics><position x="10035.0" y="1160.0"/></graphics>
+ <graphics><position x="9549.0" y="1160.0"/></graphics>
  <name><value>LeaveGoal.when.GKClose2Ball.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.KickOrCatch.T1.taken">
- <graphics><position x="10035.0" y="1380.0"/></graphics>
+ <graphics><position x="9549.0" y="1380.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T1.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.KickBall.running">
- <graphics><position x="11615.0" y="1710.0"/></graphics>
+ <graphics><position x="11129.0" y="1710.0"/></graphics>
  <name><value>LeaveGoal.KickBall.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.KickOrCatch.T2.taken">
- <graphics><position x="11055.0" y="1380.0"/></graphics>
+ <graphics><position x="10569.0" y="1380.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T2.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.CatchBall.running">
- <graphics><position x="11845.0" y="1710.0"/></graphics>
+ <graphics><position x="11359.0" y="1710.0"/></graphics>
  <name><value>LeaveGoal.CatchBall.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.LeaveOrStay.T1.taken">
- <graphics><position x="12706.0" y="720.0"/></graphics>
+ <graphics><position x="12215.0" y="720.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T1.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.DefendOnGoalLine.running">
- <graphics><position x="12455.0" y="940.0"/></graphics>
+ <graphics><position x="11969.0" y="940.0"/></graphics>
  <name><value>BallInterception.DefendOnGoalLine.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.LeaveOrStay.Back.taken">
- <graphics><position x="11015.0" y="720.0"/></graphics>
+ <graphics><position x="10529.0" y="720.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.Back.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.after.Go2HomePosition">
- <graphics><position x="12835.0" y="1160.0"/></graphics>
+ <graphics><position x="12349.0" y="1160.0"/></graphics>
  <name><value>BallInterception.after.Go2HomePosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.Go2HomePosition.running">
- <graphics><position x="11108.0" y="940.0"/></graphics>
+ <graphics><position x="10622.0" y="940.0"/></graphics>
  <name><value>BallInterception.Go2HomePosition.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.DefendOnGoalLine.running_2">
- <graphics><position x="13215.0" y="1380.0"/></graphics>
+ <graphics><position x="12729.0" y="1380.0"/></graphics>
  <name><value>BallInterception.DefendOnGoalLine.running#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.when.BallInCloseGoal.held">
- <graphics><position x="12251.0" y="500.0"/></graphics>
+ <graphics><position x="11765.0" y="500.0"/></graphics>
  <name><value>BallInterception.when.BallInCloseGoal.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.after.GoTowardsTheBall">
- <graphics><position x="12007.0" y="940.0"/></graphics>
+ <graphics><position x="11521.0" y="940.0"/></graphics>
  <name><value>BallInterception.after.GoTowardsTheBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.GoTowardsTheBall.running">
- <graphics><position x="11820.0" y="720.0"/></graphics>
+ <graphics><position x="11329.0" y="720.0"/></graphics>
  <name><value>BallInterception.GoTowardsTheBall.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.CatchBall.running">
- <graphics><position x="12315.0" y="1160.0"/></graphics>
+ <graphics><position x="11829.0" y="1160.0"/></graphics>
  <name><value>BallInterception.CatchBall.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.when.BallInOffGoal.held">
- <graphics><position x="12593.0" y="500.0"/></graphics>
+ <graphics><position x="12107.0" y="500.0"/></graphics>
  <name><value>BallInterception.when.BallInOffGoal.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.after.Go2HomePosition_2">
- <graphics><position x="13875.0" y="1160.0"/></graphics>
+ <graphics><position x="13389.0" y="1160.0"/></graphics>
  <name><value>BallInterception.after.Go2HomePosition#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.Go2HomePosition.running_2">
- <graphics><position x="12364.0" y="720.0"/></graphics>
+ <graphics><position x="11873.0" y="720.0"/></graphics>
  <name><value>BallInterception.Go2HomePosition.running#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.DefendOnGoalLine.running_3">
- <graphics><position x="14215.0" y="1380.0"/></graphics>
+ <graphics><position x="13729.0" y="1380.0"/></graphics>
  <name><value>BallInterception.DefendOnGoalLine.running#3</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <transition id="OpponentAttacks">
- <graphics><position x="3979.0" y="1710.0"/></graphics>
+ <graphics><position x="3999.0" y="1710.0"/></graphics>
  <name><value>OpponentAttacks</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.25</value></rate>
@@ -444,7 +444,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="OpponentShoots">
- <graphics><position x="4313.0" y="1710.0"/></graphics>
+ <graphics><position x="4333.0" y="1710.0"/></graphics>
  <name><value>OpponentShoots</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.4</value></rate>
@@ -453,7 +453,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallReachesCloseGoal">
- <graphics><position x="3791.0" y="1710.0"/></graphics>
+ <graphics><position x="3811.0" y="1710.0"/></graphics>
  <name><value>BallReachesCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.5</value></rate>
@@ -462,7 +462,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallEntersGoal">
- <graphics><position x="4869.0" y="500.0"/></graphics>
+ <graphics><position x="4859.0" y="500.0"/></graphics>
  <name><value>BallEntersGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.2</value></rate>
@@ -480,7 +480,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallLeavesPenaltyArea">
- <graphics><position x="4674.0" y="500.0"/></graphics>
+ <graphics><position x="4664.0" y="500.0"/></graphics>
  <name><value>BallLeavesPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
@@ -498,7 +498,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="OpponentRecoversBall">
- <graphics><position x="3603.0" y="1710.0"/></graphics>
+ <graphics><position x="3623.0" y="1710.0"/></graphics>
  <name><value>OpponentRecoversBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.35</value></rate>
@@ -516,7 +516,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToPenaltyArea.from_GKInGoal">
- <graphics><position x="4838.0" y="1710.0"/></graphics>
+ <graphics><position x="4868.0" y="1710.0"/></graphics>
  <name><value>GKFollowsBallToPenaltyArea.from_GKInGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -534,7 +534,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToPenaltyArea.from_GKInOffGoal">
- <graphics><position x="4489.0" y="1710.0"/></graphics>
+ <graphics><position x="4519.0" y="1710.0"/></graphics>
  <name><value>GKFollowsBallToPenaltyArea.from_GKInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -552,7 +552,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea">
- <graphics><position x="3066.0" y="1710.0"/></graphics>
+ <graphics><position x="3086.0" y="1710.0"/></graphics>
  <name><value>GKFollowsBallToCloseGoal.from_GKInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -561,7 +561,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKFollowsBallToCloseGoal.from_GKInOffGoal">
- <graphics><position x="2731.0" y="1710.0"/></graphics>
+ <graphics><position x="2751.0" y="1710.0"/></graphics>
  <name><value>GKFollowsBallToCloseGoal.from_GKInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>3.0</value></rate>
@@ -570,7 +570,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKLeavesPosition">
- <graphics><position x="2571.0" y="1710.0"/></graphics>
+ <graphics><position x="2591.0" y="1710.0"/></graphics>
  <name><value>GKLeavesPosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>10.0</value></rate>
@@ -579,7 +579,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallMovesAwayFromGK">
- <graphics><position x="4132.0" y="1710.0"/></graphics>
+ <graphics><position x="4152.0" y="1710.0"/></graphics>
  <name><value>BallMovesAwayFromGK</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.3</value></rate>
@@ -597,7 +597,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GameEnds">
- <graphics><position x="5534.0" y="280.0"/></graphics>
+ <graphics><position x="108.0" y="3148.0"/></graphics>
  <name><value>GameEnds</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.000833</value></rate>
@@ -606,7 +606,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKLosesSightOfBall">
- <graphics><position x="3429.0" y="1710.0"/></graphics>
+ <graphics><position x="3449.0" y="1710.0"/></graphics>
  <name><value>GKLosesSightOfBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.0167</value></rate>
@@ -615,7 +615,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GKSeesBallAgain">
- <graphics><position x="5166.0" y="1710.0"/></graphics>
+ <graphics><position x="5196.0" y="1710.0"/></graphics>
  <name><value>GKSeesBallAgain</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
@@ -624,7 +624,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="CloseTheShotAngle.GKClose2Ball">
- <graphics><position x="8210.0" y="1490.0"/></graphics>
+ <graphics><position x="7724.0" y="1490.0"/></graphics>
  <name><value>CloseTheShotAngle.GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -633,7 +633,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="CloseTheShotAngle.BallStopped">
- <graphics><position x="9444.0" y="1490.0"/></graphics>
+ <graphics><position x="8958.0" y="1490.0"/></graphics>
  <name><value>CloseTheShotAngle.BallStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.9</value></rate>
@@ -642,7 +642,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="KickBall.NOT_GKHasBall">
- <graphics><position x="8024.0" y="1820.0"/></graphics>
+ <graphics><position x="7538.0" y="1820.0"/></graphics>
  <name><value>KickBall.NOT_GKHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
@@ -651,7 +651,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="CatchBall.GKHasBall">
- <graphics><position x="8226.0" y="1820.0"/></graphics>
+ <graphics><position x="7740.0" y="1820.0"/></graphics>
  <name><value>CatchBall.GKHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.2</value></rate>
@@ -660,7 +660,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal">
- <graphics><position x="7844.0" y="1490.0"/></graphics>
+ <graphics><position x="7358.0" y="1490.0"/></graphics>
  <name><value>DefendOnGoalLine.GKInGoal.from_GKInCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
@@ -669,7 +669,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea">
- <graphics><position x="8722.0" y="1490.0"/></graphics>
+ <graphics><position x="8236.0" y="1490.0"/></graphics>
  <name><value>DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
@@ -678,7 +678,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal">
- <graphics><position x="9102.0" y="1490.0"/></graphics>
+ <graphics><position x="8616.0" y="1490.0"/></graphics>
  <name><value>DefendOnGoalLine.GKInGoal.from_GKInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
@@ -687,7 +687,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="DefendOnGoalLine.BallStopped">
- <graphics><position x="8478.0" y="1490.0"/></graphics>
+ <graphics><position x="7992.0" y="1490.0"/></graphics>
  <name><value>DefendOnGoalLine.BallStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.6</value></rate>
@@ -696,7 +696,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Go2HomePosition.GKInPosition">
- <graphics><position x="6204.0" y="1050.0"/></graphics>
+ <graphics><position x="5718.0" y="1050.0"/></graphics>
  <name><value>Go2HomePosition.GKInPosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -705,7 +705,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GoTowardsTheBall.GKClose2Ball">
- <graphics><position x="7944.0" y="830.0"/></graphics>
+ <graphics><position x="7458.0" y="830.0"/></graphics>
  <name><value>GoTowardsTheBall.GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.8</value></rate>
@@ -714,7 +714,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.when.BallInPenaltyArea">
- <graphics><position x="12202.0" y="280.0"/></graphics>
+ <graphics><position x="11716.0" y="280.0"/></graphics>
  <name><value>BallInterception.when.BallInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -723,7 +723,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.T0">
- <graphics><position x="9975.0" y="610.0"/></graphics>
+ <graphics><position x="9489.0" y="610.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T0</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.45</value></rate>
@@ -732,7 +732,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.call.LeaveGoal">
- <graphics><position x="9975.0" y="830.0"/></graphics>
+ <graphics><position x="9489.0" y="830.0"/></graphics>
  <name><value>BallInterception.call.LeaveGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -741,7 +741,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.when.NOT_GKClose2Ball">
- <graphics><position x="11272.0" y="1050.0"/></graphics>
+ <graphics><position x="10786.0" y="1050.0"/></graphics>
  <name><value>LeaveGoal.when.NOT_GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -750,7 +750,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.start.CloseTheShotAngle">
- <graphics><position x="11715.0" y="1270.0"/></graphics>
+ <graphics><position x="11229.0" y="1270.0"/></graphics>
  <name><value>LeaveGoal.start.CloseTheShotAngle</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -759,7 +759,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.CloseTheShotAngle">
- <graphics><position x="11675.0" y="1490.0"/></graphics>
+ <graphics><position x="11189.0" y="1490.0"/></graphics>
  <name><value>LeaveGoal.stop.CloseTheShotAngle</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -768,7 +768,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.when.GKClose2Ball">
- <graphics><position x="11035.0" y="1050.0"/></graphics>
+ <graphics><position x="10549.0" y="1050.0"/></graphics>
  <name><value>LeaveGoal.when.GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -777,7 +777,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.KickOrCatch.T1">
- <graphics><position x="10035.0" y="1270.0"/></graphics>
+ <graphics><position x="9549.0" y="1270.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T1</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -786,7 +786,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.start.KickBall">
- <graphics><position x="10035.0" y="1490.0"/></graphics>
+ <graphics><position x="9549.0" y="1490.0"/></graphics>
  <name><value>LeaveGoal.start.KickBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -795,7 +795,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.KickBall">
- <graphics><position x="11811.0" y="1820.0"/></graphics>
+ <graphics><position x="11325.0" y="1820.0"/></graphics>
  <name><value>LeaveGoal.stop.KickBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -804,7 +804,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.KickOrCatch.T2">
- <graphics><position x="11055.0" y="1270.0"/></graphics>
+ <graphics><position x="10569.0" y="1270.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -813,7 +813,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.start.CatchBall">
- <graphics><position x="11055.0" y="1490.0"/></graphics>
+ <graphics><position x="10569.0" y="1490.0"/></graphics>
  <name><value>LeaveGoal.start.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -822,7 +822,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.CatchBall">
- <graphics><position x="11595.0" y="1820.0"/></graphics>
+ <graphics><position x="11109.0" y="1820.0"/></graphics>
  <name><value>LeaveGoal.stop.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -831,7 +831,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.CatchBall_2">
- <graphics><position x="12285.0" y="1820.0"/></graphics>
+ <graphics><position x="11799.0" y="1820.0"/></graphics>
  <name><value>LeaveGoal.stop.CatchBall#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -840,7 +840,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.exit">
- <graphics><position x="11595.0" y="2150.0"/></graphics>
+ <graphics><position x="11109.0" y="2150.0"/></graphics>
  <name><value>LeaveGoal.loop.exit</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -849,7 +849,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.again">
- <graphics><position x="12295.0" y="2150.0"/></graphics>
+ <graphics><position x="11809.0" y="2150.0"/></graphics>
  <name><value>LeaveGoal.loop.again</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -858,7 +858,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.finish">
- <graphics><position x="11595.0" y="2370.0"/></graphics>
+ <graphics><position x="11109.0" y="2370.0"/></graphics>
  <name><value>LeaveGoal.finish</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -867,7 +867,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.T1">
- <graphics><position x="12475.0" y="610.0"/></graphics>
+ <graphics><position x="11989.0" y="610.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T1</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.45</value></rate>
@@ -876,7 +876,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine">
- <graphics><position x="12475.0" y="830.0"/></graphics>
+ <graphics><position x="11989.0" y="830.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -885,7 +885,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine">
- <graphics><position x="12875.0" y="1490.0"/></graphics>
+ <graphics><position x="12389.0" y="1490.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -894,7 +894,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.LeaveOrStay.Back">
- <graphics><position x="11015.0" y="610.0"/></graphics>
+ <graphics><position x="10529.0" y="610.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.Back</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
@@ -903,7 +903,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition">
- <graphics><position x="11015.0" y="830.0"/></graphics>
+ <graphics><position x="10529.0" y="830.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -912,7 +912,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition">
- <graphics><position x="11915.0" y="1050.0"/></graphics>
+ <graphics><position x="11429.0" y="1050.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -921,7 +921,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_2">
- <graphics><position x="12435.0" y="1270.0"/></graphics>
+ <graphics><position x="11949.0" y="1270.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -930,7 +930,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_2">
- <graphics><position x="13215.0" y="1490.0"/></graphics>
+ <graphics><position x="12729.0" y="1490.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -939,7 +939,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.when.BallInCloseGoal">
- <graphics><position x="11895.0" y="280.0"/></graphics>
+ <graphics><position x="11409.0" y="280.0"/></graphics>
  <name><value>BallInterception.when.BallInCloseGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -948,7 +948,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.GoTowardsTheBall">
- <graphics><position x="11815.0" y="610.0"/></graphics>
+ <graphics><position x="11329.0" y="610.0"/></graphics>
  <name><value>BallInterception.start.GoTowardsTheBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -957,7 +957,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.GoTowardsTheBall">
- <graphics><position x="11815.0" y="830.0"/></graphics>
+ <graphics><position x="11329.0" y="830.0"/></graphics>
  <name><value>BallInterception.stop.GoTowardsTheBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -966,7 +966,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.CatchBall">
- <graphics><position x="12232.0" y="1050.0"/></graphics>
+ <graphics><position x="11746.0" y="1050.0"/></graphics>
  <name><value>BallInterception.start.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -975,7 +975,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.CatchBall">
- <graphics><position x="12020.0" y="1820.0"/></graphics>
+ <graphics><position x="11534.0" y="1820.0"/></graphics>
  <name><value>BallInterception.stop.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -984,7 +984,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.CatchBall_2">
- <graphics><position x="13235.0" y="1820.0"/></graphics>
+ <graphics><position x="12749.0" y="1820.0"/></graphics>
  <name><value>BallInterception.stop.CatchBall#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -993,7 +993,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.when.BallInOffGoal">
- <graphics><position x="13475.0" y="280.0"/></graphics>
+ <graphics><position x="12989.0" y="280.0"/></graphics>
  <name><value>BallInterception.when.BallInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1002,7 +1002,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.Go2HomePosition_2">
- <graphics><position x="12136.0" y="610.0"/></graphics>
+ <graphics><position x="11650.0" y="610.0"/></graphics>
  <name><value>BallInterception.start.Go2HomePosition#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1011,7 +1011,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.Go2HomePosition_2">
- <graphics><position x="12514.0" y="1050.0"/></graphics>
+ <graphics><position x="12018.0" y="1050.0"/></graphics>
  <name><value>BallInterception.stop.Go2HomePosition#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1020,7 +1020,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.start.DefendOnGoalLine_3">
- <graphics><position x="13395.0" y="1270.0"/></graphics>
+ <graphics><position x="12909.0" y="1270.0"/></graphics>
  <name><value>BallInterception.start.DefendOnGoalLine#3</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1029,7 +1029,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.stop.DefendOnGoalLine_3">
- <graphics><position x="14255.0" y="1490.0"/></graphics>
+ <graphics><position x="13769.0" y="1490.0"/></graphics>
  <name><value>BallInterception.stop.DefendOnGoalLine#3</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1038,7 +1038,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.exit">
- <graphics><position x="11735.0" y="2590.0"/></graphics>
+ <graphics><position x="11249.0" y="2590.0"/></graphics>
  <name><value>BallInterception.loop.exit</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1047,7 +1047,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.loop.again">
- <graphics><position x="12615.0" y="2590.0"/></graphics>
+ <graphics><position x="12129.0" y="2590.0"/></graphics>
  <name><value>BallInterception.loop.again</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1056,7 +1056,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallInterception.finish">
- <graphics><position x="9975.0" y="2810.0"/></graphics>
+ <graphics><position x="9489.0" y="2810.0"/></graphics>
  <name><value>BallInterception.finish</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -1067,32 +1067,30 @@
 <arc id="NOT_GKHasBall to OpponentAttacks" source="NOT_GKHasBall" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="1929.2" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="1929.2" y="1870.0" curvePoint="false"/>
- <arcpath id="003" x="2921.0" y="1870.0" curvePoint="false"/>
- <arcpath id="004" x="2921.0" y="1866.0" curvePoint="false"/>
- <arcpath id="005" x="2921.0" y="1812.0" curvePoint="false"/>
- <arcpath id="006" x="3994.0" y="1756.0" curvePoint="false"/>
- <arcpath id="007" x="3994.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3145.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="3145.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="004" x="4014.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="4014.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInPenaltyArea to OpponentAttacks" source="NOT_BallInPenaltyArea" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4682.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4685.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4003.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3994.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4023.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4014.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallInOffGoal to OpponentAttacks" source="BallInOffGoal" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4303.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="4300.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="4308.333333333333" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="4308.333333333333" y="546.0" curvePoint="false"/>
- <arcpath id="004" x="4331.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="005" x="4331.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="006" x="4355.0" y="712.0" curvePoint="false"/>
- <arcpath id="007" x="4355.0" y="766.0" curvePoint="false"/>
- <arcpath id="008" x="4378.333333333333" y="822.0" curvePoint="false"/>
- <arcpath id="009" x="4378.333333333333" y="876.0" curvePoint="false"/>
- <arcpath id="010" x="4401.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="011" x="4401.666666666667" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="4285.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="4285.0" y="546.0" curvePoint="false"/>
+ <arcpath id="004" x="4425.0" y="602.0" curvePoint="false"/>
+ <arcpath id="005" x="4425.0" y="656.0" curvePoint="false"/>
+ <arcpath id="006" x="4425.0" y="712.0" curvePoint="false"/>
+ <arcpath id="007" x="4425.0" y="766.0" curvePoint="false"/>
+ <arcpath id="008" x="4425.0" y="822.0" curvePoint="false"/>
+ <arcpath id="009" x="4425.0" y="876.0" curvePoint="false"/>
+ <arcpath id="010" x="4425.0" y="932.0" curvePoint="false"/>
+ <arcpath id="011" x="4425.0" y="986.0" curvePoint="false"/>
  <arcpath id="012" x="4425.0" y="1042.0" curvePoint="false"/>
  <arcpath id="013" x="4425.0" y="1096.0" curvePoint="false"/>
  <arcpath id="014" x="4425.0" y="1152.0" curvePoint="false"/>
@@ -1105,28 +1103,26 @@
  <arcpath id="021" x="3805.0" y="1536.0" curvePoint="false"/>
  <arcpath id="022" x="3805.0" y="1592.0" curvePoint="false"/>
  <arcpath id="023" x="3805.0" y="1646.0" curvePoint="false"/>
- <arcpath id="024" x="3991.0" y="1702.0" curvePoint="false"/>
- <arcpath id="025" x="3994.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="024" x="4011.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="025" x="4014.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentAttacks to NOT_GKHasBall" source="OpponentAttacks" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3994.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3994.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="2921.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="2921.0" y="1866.0" curvePoint="false"/>
- <arcpath id="004" x="2921.0" y="1870.0" curvePoint="false"/>
- <arcpath id="005" x="1929.2" y="1870.0" curvePoint="false"/>
- <arcpath id="006" x="1929.2" y="1922.0" curvePoint="false"/>
- <arcpath id="007" x="1934.0" y="1945.0" curvePoint="false"/>
+ <arcpath id="000" x="4014.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4014.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="3145.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="3145.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="004" x="1929.2" y="1922.0" curvePoint="false"/>
+ <arcpath id="005" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentAttacks to BallInPenaltyArea" source="OpponentAttacks" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3994.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3997.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4014.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4017.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4512.6" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4515.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentAttacks to NOT_BallInOffGoal" source="OpponentAttacks" target="NOT_BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3994.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3985.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4014.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4005.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3783.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3783.0" y="1592.0" curvePoint="false"/>
  <arcpath id="004" x="3765.0" y="1536.0" curvePoint="false"/>
@@ -1139,54 +1135,52 @@
  <arcpath id="011" x="4085.0" y="1152.0" curvePoint="false"/>
  <arcpath id="012" x="4365.0" y="1096.0" curvePoint="false"/>
  <arcpath id="013" x="4365.0" y="1042.0" curvePoint="false"/>
- <arcpath id="014" x="4388.333333333333" y="986.0" curvePoint="false"/>
- <arcpath id="015" x="4388.333333333333" y="932.0" curvePoint="false"/>
- <arcpath id="016" x="4411.666666666667" y="876.0" curvePoint="false"/>
- <arcpath id="017" x="4411.666666666667" y="822.0" curvePoint="false"/>
- <arcpath id="018" x="4435.0" y="766.0" curvePoint="false"/>
- <arcpath id="019" x="4435.0" y="712.0" curvePoint="false"/>
- <arcpath id="020" x="4458.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="021" x="4458.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="022" x="4661.0" y="546.0" curvePoint="false"/>
- <arcpath id="023" x="4661.0" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="4365.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="4365.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="4365.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="4365.0" y="822.0" curvePoint="false"/>
+ <arcpath id="018" x="4365.0" y="766.0" curvePoint="false"/>
+ <arcpath id="019" x="4365.0" y="712.0" curvePoint="false"/>
+ <arcpath id="020" x="4365.0" y="656.0" curvePoint="false"/>
+ <arcpath id="021" x="4365.0" y="602.0" curvePoint="false"/>
+ <arcpath id="022" x="4245.0" y="546.0" curvePoint="false"/>
+ <arcpath id="023" x="4245.0" y="492.0" curvePoint="false"/>
  <arcpath id="024" x="4436.0" y="436.0" curvePoint="false"/>
  <arcpath id="025" x="4442.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to OpponentShoots" source="BallInPenaltyArea" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4515.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4517.4" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4325.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4328.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4345.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4348.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to OpponentShoots" source="NOT_BallStopped" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3618.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3627.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4319.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4328.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4339.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4348.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to OpponentShoots" source="NOT_GKHasBall" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1931.6" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="1931.6" y="1874.0" curvePoint="false"/>
- <arcpath id="003" x="2938.333333333334" y="1874.0" curvePoint="false"/>
- <arcpath id="004" x="2938.333333333334" y="1866.0" curvePoint="false"/>
- <arcpath id="005" x="2938.333333333334" y="1812.0" curvePoint="false"/>
- <arcpath id="006" x="4328.0" y="1756.0" curvePoint="false"/>
- <arcpath id="007" x="4328.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="1934.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="002" x="3225.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="3225.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="004" x="4348.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="4348.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallMoving2Goal to OpponentShoots" source="NOT_BallMoving2Goal" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4296.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="4308.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="4138.333333333333" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="4138.333333333333" y="326.0" curvePoint="false"/>
- <arcpath id="004" x="4231.666666666667" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="4231.666666666667" y="436.0" curvePoint="false"/>
- <arcpath id="006" x="4335.0" y="492.0" curvePoint="false"/>
- <arcpath id="007" x="4335.0" y="546.0" curvePoint="false"/>
- <arcpath id="008" x="4438.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="009" x="4438.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="010" x="4548.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="011" x="4548.333333333333" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="4905.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="4905.0" y="326.0" curvePoint="false"/>
+ <arcpath id="004" x="4905.0" y="382.0" curvePoint="false"/>
+ <arcpath id="005" x="4905.0" y="436.0" curvePoint="false"/>
+ <arcpath id="006" x="5002.0" y="492.0" curvePoint="false"/>
+ <arcpath id="007" x="5002.0" y="546.0" curvePoint="false"/>
+ <arcpath id="008" x="4645.0" y="602.0" curvePoint="false"/>
+ <arcpath id="009" x="4645.0" y="656.0" curvePoint="false"/>
+ <arcpath id="010" x="4645.0" y="712.0" curvePoint="false"/>
+ <arcpath id="011" x="4645.0" y="766.0" curvePoint="false"/>
  <arcpath id="012" x="4645.0" y="822.0" curvePoint="false"/>
  <arcpath id="013" x="4645.0" y="876.0" curvePoint="false"/>
  <arcpath id="014" x="4645.0" y="932.0" curvePoint="false"/>
@@ -1203,34 +1197,32 @@
  <arcpath id="025" x="4085.0" y="1536.0" curvePoint="false"/>
  <arcpath id="026" x="4859.0" y="1592.0" curvePoint="false"/>
  <arcpath id="027" x="4859.0" y="1646.0" curvePoint="false"/>
- <arcpath id="028" x="4331.0" y="1702.0" curvePoint="false"/>
- <arcpath id="029" x="4328.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="028" x="4351.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="029" x="4348.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentShoots to BallInPenaltyArea" source="OpponentShoots" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4328.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4325.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4348.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4345.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4517.4" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4515.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentShoots to NOT_BallStopped" source="OpponentShoots" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4328.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4319.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4348.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4339.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3627.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3618.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentShoots to NOT_GKHasBall" source="OpponentShoots" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4328.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4328.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="2938.333333333334" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="2938.333333333334" y="1866.0" curvePoint="false"/>
- <arcpath id="004" x="2938.333333333334" y="1874.0" curvePoint="false"/>
- <arcpath id="005" x="1931.6" y="1874.0" curvePoint="false"/>
- <arcpath id="006" x="1931.6" y="1922.0" curvePoint="false"/>
- <arcpath id="007" x="1934.0" y="1945.0" curvePoint="false"/>
+ <arcpath id="000" x="4348.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4348.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="3225.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="3225.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="004" x="1934.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="005" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentShoots to BallMoving2Goal" source="OpponentShoots" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4328.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4337.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4348.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4357.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4869.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4869.0" y="1592.0" curvePoint="false"/>
  <arcpath id="004" x="4125.0" y="1536.0" curvePoint="false"/>
@@ -1241,38 +1233,38 @@
  <arcpath id="009" x="4345.0" y="1262.0" curvePoint="false"/>
  <arcpath id="010" x="4685.0" y="1206.0" curvePoint="false"/>
  <arcpath id="011" x="4685.0" y="1152.0" curvePoint="false"/>
- <arcpath id="012" x="4688.333333333333" y="1096.0" curvePoint="false"/>
- <arcpath id="013" x="4688.333333333333" y="1042.0" curvePoint="false"/>
+ <arcpath id="012" x="4685.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="4685.0" y="1042.0" curvePoint="false"/>
  <arcpath id="014" x="4685.0" y="986.0" curvePoint="false"/>
  <arcpath id="015" x="4685.0" y="932.0" curvePoint="false"/>
  <arcpath id="016" x="4685.0" y="876.0" curvePoint="false"/>
  <arcpath id="017" x="4685.0" y="822.0" curvePoint="false"/>
- <arcpath id="018" x="4591.666666666667" y="766.0" curvePoint="false"/>
- <arcpath id="019" x="4591.666666666667" y="712.0" curvePoint="false"/>
- <arcpath id="020" x="4501.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="021" x="4501.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="022" x="4405.0" y="546.0" curvePoint="false"/>
- <arcpath id="023" x="4405.0" y="492.0" curvePoint="false"/>
- <arcpath id="024" x="4591.0" y="436.0" curvePoint="false"/>
- <arcpath id="025" x="4591.0" y="382.0" curvePoint="false"/>
- <arcpath id="026" x="4218.333333333333" y="326.0" curvePoint="false"/>
- <arcpath id="027" x="4218.333333333333" y="272.0" curvePoint="false"/>
- <arcpath id="028" x="4145.4" y="216.0" curvePoint="false"/>
+ <arcpath id="018" x="4685.0" y="766.0" curvePoint="false"/>
+ <arcpath id="019" x="4685.0" y="712.0" curvePoint="false"/>
+ <arcpath id="020" x="4685.0" y="656.0" curvePoint="false"/>
+ <arcpath id="021" x="4685.0" y="602.0" curvePoint="false"/>
+ <arcpath id="022" x="5012.0" y="546.0" curvePoint="false"/>
+ <arcpath id="023" x="5012.0" y="492.0" curvePoint="false"/>
+ <arcpath id="024" x="4945.0" y="436.0" curvePoint="false"/>
+ <arcpath id="025" x="4945.0" y="382.0" curvePoint="false"/>
+ <arcpath id="026" x="4945.0" y="326.0" curvePoint="false"/>
+ <arcpath id="027" x="4945.0" y="272.0" curvePoint="false"/>
+ <arcpath id="028" x="4150.2" y="216.0" curvePoint="false"/>
  <arcpath id="029" x="4143.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallMoving2Goal to BallReachesCloseGoal" source="BallMoving2Goal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4143.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="4140.6" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="4128.333333333333" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="4128.333333333333" y="326.0" curvePoint="false"/>
- <arcpath id="004" x="4105.0" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="4105.0" y="436.0" curvePoint="false"/>
- <arcpath id="006" x="4101.666666666667" y="492.0" curvePoint="false"/>
- <arcpath id="007" x="4101.666666666667" y="546.0" curvePoint="false"/>
- <arcpath id="008" x="4088.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="009" x="4088.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="010" x="4075.0" y="712.0" curvePoint="false"/>
- <arcpath id="011" x="4075.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="3625.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="3625.0" y="326.0" curvePoint="false"/>
+ <arcpath id="004" x="4065.0" y="382.0" curvePoint="false"/>
+ <arcpath id="005" x="4065.0" y="436.0" curvePoint="false"/>
+ <arcpath id="006" x="4065.0" y="492.0" curvePoint="false"/>
+ <arcpath id="007" x="4065.0" y="546.0" curvePoint="false"/>
+ <arcpath id="008" x="4065.0" y="602.0" curvePoint="false"/>
+ <arcpath id="009" x="4065.0" y="656.0" curvePoint="false"/>
+ <arcpath id="010" x="4065.0" y="712.0" curvePoint="false"/>
+ <arcpath id="011" x="4065.0" y="766.0" curvePoint="false"/>
  <arcpath id="012" x="4065.0" y="822.0" curvePoint="false"/>
  <arcpath id="013" x="4065.0" y="876.0" curvePoint="false"/>
  <arcpath id="014" x="4065.0" y="932.0" curvePoint="false"/>
@@ -1289,36 +1281,36 @@
  <arcpath id="025" x="3605.0" y="1536.0" curvePoint="false"/>
  <arcpath id="026" x="3773.0" y="1592.0" curvePoint="false"/>
  <arcpath id="027" x="3773.0" y="1646.0" curvePoint="false"/>
- <arcpath id="028" x="3808.4" y="1702.0" curvePoint="false"/>
- <arcpath id="029" x="3806.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="028" x="3828.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="029" x="3826.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to BallReachesCloseGoal" source="NOT_BallStopped" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3618.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3615.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3794.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3806.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3814.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="3826.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallReachesCloseGoal" source="NOT_GKHasBall" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1934.0" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="2960.0" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="2960.0" y="1812.0" curvePoint="false"/>
- <arcpath id="004" x="3806.0" y="1756.0" curvePoint="false"/>
- <arcpath id="005" x="3806.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="1926.8" y="1922.0" curvePoint="false"/>
+ <arcpath id="002" x="3105.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="3105.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="004" x="3826.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="3826.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInCloseGoal to BallReachesCloseGoal" source="NOT_BallInCloseGoal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2716.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="2710.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="4091.666666666667" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="4091.666666666667" y="546.0" curvePoint="false"/>
- <arcpath id="004" x="4078.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="005" x="4078.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="006" x="4065.0" y="712.0" curvePoint="false"/>
- <arcpath id="007" x="4065.0" y="766.0" curvePoint="false"/>
- <arcpath id="008" x="4051.666666666667" y="822.0" curvePoint="false"/>
- <arcpath id="009" x="4051.666666666667" y="876.0" curvePoint="false"/>
- <arcpath id="010" x="4038.333333333333" y="932.0" curvePoint="false"/>
- <arcpath id="011" x="4038.333333333333" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="4025.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="4025.0" y="546.0" curvePoint="false"/>
+ <arcpath id="004" x="4025.0" y="602.0" curvePoint="false"/>
+ <arcpath id="005" x="4025.0" y="656.0" curvePoint="false"/>
+ <arcpath id="006" x="4025.0" y="712.0" curvePoint="false"/>
+ <arcpath id="007" x="4025.0" y="766.0" curvePoint="false"/>
+ <arcpath id="008" x="4025.0" y="822.0" curvePoint="false"/>
+ <arcpath id="009" x="4025.0" y="876.0" curvePoint="false"/>
+ <arcpath id="010" x="4025.0" y="932.0" curvePoint="false"/>
+ <arcpath id="011" x="4025.0" y="986.0" curvePoint="false"/>
  <arcpath id="012" x="4025.0" y="1042.0" curvePoint="false"/>
  <arcpath id="013" x="4025.0" y="1096.0" curvePoint="false"/>
  <arcpath id="014" x="3745.0" y="1152.0" curvePoint="false"/>
@@ -1331,18 +1323,18 @@
  <arcpath id="021" x="3565.0" y="1536.0" curvePoint="false"/>
  <arcpath id="022" x="3763.0" y="1592.0" curvePoint="false"/>
  <arcpath id="023" x="3763.0" y="1646.0" curvePoint="false"/>
- <arcpath id="024" x="3803.6" y="1702.0" curvePoint="false"/>
- <arcpath id="025" x="3806.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="024" x="3823.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="025" x="3826.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to BallReachesCloseGoal" source="BallInPenaltyArea" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4515.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4507.8" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3813.2" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3806.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3833.2" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="3826.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to BallMoving2Goal" source="BallReachesCloseGoal" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3806.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3808.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3826.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3828.4" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3773.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3773.0" y="1592.0" curvePoint="false"/>
  <arcpath id="004" x="3605.0" y="1536.0" curvePoint="false"/>
@@ -1359,36 +1351,36 @@
  <arcpath id="015" x="4065.0" y="932.0" curvePoint="false"/>
  <arcpath id="016" x="4065.0" y="876.0" curvePoint="false"/>
  <arcpath id="017" x="4065.0" y="822.0" curvePoint="false"/>
- <arcpath id="018" x="4075.0" y="766.0" curvePoint="false"/>
- <arcpath id="019" x="4075.0" y="712.0" curvePoint="false"/>
- <arcpath id="020" x="4088.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="021" x="4088.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="022" x="4101.666666666667" y="546.0" curvePoint="false"/>
- <arcpath id="023" x="4101.666666666667" y="492.0" curvePoint="false"/>
- <arcpath id="024" x="4105.0" y="436.0" curvePoint="false"/>
- <arcpath id="025" x="4105.0" y="382.0" curvePoint="false"/>
- <arcpath id="026" x="4128.333333333333" y="326.0" curvePoint="false"/>
- <arcpath id="027" x="4128.333333333333" y="272.0" curvePoint="false"/>
+ <arcpath id="018" x="4065.0" y="766.0" curvePoint="false"/>
+ <arcpath id="019" x="4065.0" y="712.0" curvePoint="false"/>
+ <arcpath id="020" x="4065.0" y="656.0" curvePoint="false"/>
+ <arcpath id="021" x="4065.0" y="602.0" curvePoint="false"/>
+ <arcpath id="022" x="4065.0" y="546.0" curvePoint="false"/>
+ <arcpath id="023" x="4065.0" y="492.0" curvePoint="false"/>
+ <arcpath id="024" x="4065.0" y="436.0" curvePoint="false"/>
+ <arcpath id="025" x="4065.0" y="382.0" curvePoint="false"/>
+ <arcpath id="026" x="3625.0" y="326.0" curvePoint="false"/>
+ <arcpath id="027" x="3625.0" y="272.0" curvePoint="false"/>
  <arcpath id="028" x="4140.6" y="216.0" curvePoint="false"/>
  <arcpath id="029" x="4143.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to NOT_BallStopped" source="BallReachesCloseGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3806.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3794.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3826.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3814.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3615.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3618.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to NOT_GKHasBall" source="BallReachesCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3806.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3806.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="2960.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="2960.0" y="1866.0" curvePoint="false"/>
- <arcpath id="004" x="1934.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="000" x="3826.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3826.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="3105.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="3105.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="004" x="1926.8" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to BallInCloseGoal" source="BallReachesCloseGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3806.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3798.8" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3826.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3818.8" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3753.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3753.0" y="1592.0" curvePoint="false"/>
  <arcpath id="004" x="3265.0" y="1536.0" curvePoint="false"/>
@@ -1401,34 +1393,34 @@
  <arcpath id="011" x="3545.0" y="1152.0" curvePoint="false"/>
  <arcpath id="012" x="3825.0" y="1096.0" curvePoint="false"/>
  <arcpath id="013" x="3825.0" y="1042.0" curvePoint="false"/>
- <arcpath id="014" x="3611.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="015" x="3611.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="016" x="3398.333333333333" y="876.0" curvePoint="false"/>
- <arcpath id="017" x="3398.333333333333" y="822.0" curvePoint="false"/>
- <arcpath id="018" x="3185.0" y="766.0" curvePoint="false"/>
- <arcpath id="019" x="3185.0" y="712.0" curvePoint="false"/>
- <arcpath id="020" x="2971.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="021" x="2971.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="022" x="2758.333333333333" y="546.0" curvePoint="false"/>
- <arcpath id="023" x="2758.333333333333" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="3825.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="3825.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="3825.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="3825.0" y="822.0" curvePoint="false"/>
+ <arcpath id="018" x="3825.0" y="766.0" curvePoint="false"/>
+ <arcpath id="019" x="3825.0" y="712.0" curvePoint="false"/>
+ <arcpath id="020" x="3825.0" y="656.0" curvePoint="false"/>
+ <arcpath id="021" x="3825.0" y="602.0" curvePoint="false"/>
+ <arcpath id="022" x="3825.0" y="546.0" curvePoint="false"/>
+ <arcpath id="023" x="3825.0" y="492.0" curvePoint="false"/>
  <arcpath id="024" x="2565.4" y="436.0" curvePoint="false"/>
  <arcpath id="025" x="2563.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to NOT_BallInPenaltyArea" source="BallReachesCloseGoal" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3806.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3818.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3826.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3838.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4679.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4682.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallMoving2Goal to BallEntersGoal" source="BallMoving2Goal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4143.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="4150.2" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="4255.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="4255.0" y="326.0" curvePoint="false"/>
- <arcpath id="004" x="4601.0" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="4601.0" y="436.0" curvePoint="false"/>
- <arcpath id="006" x="4896.0" y="492.0" curvePoint="false"/>
- <arcpath id="007" x="4884.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4145.4" y="216.0" curvePoint="false"/>
+ <arcpath id="002" x="4625.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="4625.0" y="326.0" curvePoint="false"/>
+ <arcpath id="004" x="4625.0" y="382.0" curvePoint="false"/>
+ <arcpath id="005" x="4625.0" y="436.0" curvePoint="false"/>
+ <arcpath id="006" x="4880.0" y="492.0" curvePoint="false"/>
+ <arcpath id="007" x="4874.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to BallEntersGoal" source="NOT_BallStopped" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3618.0" y="1615.0" curvePoint="false"/>
@@ -1441,26 +1433,26 @@
  <arcpath id="007" x="3285.0" y="1262.0" curvePoint="false"/>
  <arcpath id="008" x="4045.0" y="1206.0" curvePoint="false"/>
  <arcpath id="009" x="4045.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="4128.333333333333" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="4128.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="012" x="4211.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="013" x="4211.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="014" x="4295.0" y="876.0" curvePoint="false"/>
- <arcpath id="015" x="4295.0" y="822.0" curvePoint="false"/>
- <arcpath id="016" x="4378.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="017" x="4378.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="018" x="4468.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="019" x="4468.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="020" x="4881.0" y="546.0" curvePoint="false"/>
- <arcpath id="021" x="4884.0" y="515.0" curvePoint="false"/>
+ <arcpath id="010" x="4325.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="011" x="4325.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="012" x="4325.0" y="986.0" curvePoint="false"/>
+ <arcpath id="013" x="4325.0" y="932.0" curvePoint="false"/>
+ <arcpath id="014" x="4325.0" y="876.0" curvePoint="false"/>
+ <arcpath id="015" x="4325.0" y="822.0" curvePoint="false"/>
+ <arcpath id="016" x="4325.0" y="766.0" curvePoint="false"/>
+ <arcpath id="017" x="4325.0" y="712.0" curvePoint="false"/>
+ <arcpath id="018" x="4325.0" y="656.0" curvePoint="false"/>
+ <arcpath id="019" x="4325.0" y="602.0" curvePoint="false"/>
+ <arcpath id="020" x="4871.0" y="546.0" curvePoint="false"/>
+ <arcpath id="021" x="4874.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallEntersGoal" source="NOT_GKHasBall" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="1938.8" y="1922.0" curvePoint="false"/>
  <arcpath id="002" x="3305.0" y="1866.0" curvePoint="false"/>
  <arcpath id="003" x="3305.0" y="1812.0" curvePoint="false"/>
- <arcpath id="004" x="4466.0" y="1756.0" curvePoint="false"/>
- <arcpath id="005" x="4466.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="004" x="4486.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="4486.0" y="1702.0" curvePoint="false"/>
  <arcpath id="006" x="4889.0" y="1646.0" curvePoint="false"/>
  <arcpath id="007" x="4889.0" y="1592.0" curvePoint="false"/>
  <arcpath id="008" x="4205.0" y="1536.0" curvePoint="false"/>
@@ -1471,58 +1463,58 @@
  <arcpath id="013" x="4425.0" y="1262.0" curvePoint="false"/>
  <arcpath id="014" x="4765.0" y="1206.0" curvePoint="false"/>
  <arcpath id="015" x="4765.0" y="1152.0" curvePoint="false"/>
- <arcpath id="016" x="4728.333333333333" y="1096.0" curvePoint="false"/>
- <arcpath id="017" x="4728.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="018" x="4695.0" y="986.0" curvePoint="false"/>
- <arcpath id="019" x="4695.0" y="932.0" curvePoint="false"/>
- <arcpath id="020" x="4655.0" y="876.0" curvePoint="false"/>
- <arcpath id="021" x="4655.0" y="822.0" curvePoint="false"/>
- <arcpath id="022" x="4618.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="023" x="4618.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="024" x="4581.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="025" x="4581.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="026" x="4887.0" y="546.0" curvePoint="false"/>
- <arcpath id="027" x="4884.0" y="515.0" curvePoint="false"/>
+ <arcpath id="016" x="4765.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="017" x="4765.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="018" x="4765.0" y="986.0" curvePoint="false"/>
+ <arcpath id="019" x="4765.0" y="932.0" curvePoint="false"/>
+ <arcpath id="020" x="4765.0" y="876.0" curvePoint="false"/>
+ <arcpath id="021" x="4765.0" y="822.0" curvePoint="false"/>
+ <arcpath id="022" x="4765.0" y="766.0" curvePoint="false"/>
+ <arcpath id="023" x="4765.0" y="712.0" curvePoint="false"/>
+ <arcpath id="024" x="4765.0" y="656.0" curvePoint="false"/>
+ <arcpath id="025" x="4765.0" y="602.0" curvePoint="false"/>
+ <arcpath id="026" x="4877.0" y="546.0" curvePoint="false"/>
+ <arcpath id="027" x="4874.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInGoal to BallEntersGoal" source="NOT_BallInGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4595.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="4595.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="4108.333333333333" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="4108.333333333333" y="326.0" curvePoint="false"/>
- <arcpath id="004" x="4051.666666666667" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="4051.666666666667" y="436.0" curvePoint="false"/>
- <arcpath id="006" x="4890.0" y="492.0" curvePoint="false"/>
- <arcpath id="007" x="4884.0" y="515.0" curvePoint="false"/>
+ <arcpath id="002" x="4585.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="4585.0" y="326.0" curvePoint="false"/>
+ <arcpath id="004" x="4611.0" y="382.0" curvePoint="false"/>
+ <arcpath id="005" x="4611.0" y="436.0" curvePoint="false"/>
+ <arcpath id="006" x="4874.0" y="492.0" curvePoint="false"/>
+ <arcpath id="007" x="4874.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="BallInCloseGoal to BallEntersGoal" source="BallInCloseGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2563.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="2575.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="4872.0" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="4884.0" y="515.0" curvePoint="false"/>
+ <arcpath id="002" x="4862.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="4874.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="BallEntersGoal to BallMoving2Goal" source="BallEntersGoal" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4884.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4896.0" y="492.0" curvePoint="false"/>
- <arcpath id="002" x="4601.0" y="436.0" curvePoint="false"/>
- <arcpath id="003" x="4601.0" y="382.0" curvePoint="false"/>
- <arcpath id="004" x="4255.0" y="326.0" curvePoint="false"/>
- <arcpath id="005" x="4255.0" y="272.0" curvePoint="false"/>
- <arcpath id="006" x="4150.2" y="216.0" curvePoint="false"/>
+ <arcpath id="000" x="4874.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4880.0" y="492.0" curvePoint="false"/>
+ <arcpath id="002" x="4625.0" y="436.0" curvePoint="false"/>
+ <arcpath id="003" x="4625.0" y="382.0" curvePoint="false"/>
+ <arcpath id="004" x="4625.0" y="326.0" curvePoint="false"/>
+ <arcpath id="005" x="4625.0" y="272.0" curvePoint="false"/>
+ <arcpath id="006" x="4145.4" y="216.0" curvePoint="false"/>
  <arcpath id="007" x="4143.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallEntersGoal to NOT_BallStopped" source="BallEntersGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4884.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4881.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="4468.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="4468.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="004" x="4378.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="005" x="4378.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="006" x="4295.0" y="822.0" curvePoint="false"/>
- <arcpath id="007" x="4295.0" y="876.0" curvePoint="false"/>
- <arcpath id="008" x="4211.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="009" x="4211.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="010" x="4128.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="011" x="4128.333333333333" y="1096.0" curvePoint="false"/>
+ <arcpath id="000" x="4874.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4871.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="4325.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="4325.0" y="656.0" curvePoint="false"/>
+ <arcpath id="004" x="4325.0" y="712.0" curvePoint="false"/>
+ <arcpath id="005" x="4325.0" y="766.0" curvePoint="false"/>
+ <arcpath id="006" x="4325.0" y="822.0" curvePoint="false"/>
+ <arcpath id="007" x="4325.0" y="876.0" curvePoint="false"/>
+ <arcpath id="008" x="4325.0" y="932.0" curvePoint="false"/>
+ <arcpath id="009" x="4325.0" y="986.0" curvePoint="false"/>
+ <arcpath id="010" x="4325.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="011" x="4325.0" y="1096.0" curvePoint="false"/>
  <arcpath id="012" x="4045.0" y="1152.0" curvePoint="false"/>
  <arcpath id="013" x="4045.0" y="1206.0" curvePoint="false"/>
  <arcpath id="014" x="3285.0" y="1262.0" curvePoint="false"/>
@@ -1535,18 +1527,18 @@
  <arcpath id="021" x="3618.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallEntersGoal to NOT_GKHasBall" source="BallEntersGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4884.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4887.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="4581.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="4581.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="004" x="4618.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="005" x="4618.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="006" x="4655.0" y="822.0" curvePoint="false"/>
- <arcpath id="007" x="4655.0" y="876.0" curvePoint="false"/>
- <arcpath id="008" x="4695.0" y="932.0" curvePoint="false"/>
- <arcpath id="009" x="4695.0" y="986.0" curvePoint="false"/>
- <arcpath id="010" x="4728.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="011" x="4728.333333333333" y="1096.0" curvePoint="false"/>
+ <arcpath id="000" x="4874.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4877.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="4765.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="4765.0" y="656.0" curvePoint="false"/>
+ <arcpath id="004" x="4765.0" y="712.0" curvePoint="false"/>
+ <arcpath id="005" x="4765.0" y="766.0" curvePoint="false"/>
+ <arcpath id="006" x="4765.0" y="822.0" curvePoint="false"/>
+ <arcpath id="007" x="4765.0" y="876.0" curvePoint="false"/>
+ <arcpath id="008" x="4765.0" y="932.0" curvePoint="false"/>
+ <arcpath id="009" x="4765.0" y="986.0" curvePoint="false"/>
+ <arcpath id="010" x="4765.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="011" x="4765.0" y="1096.0" curvePoint="false"/>
  <arcpath id="012" x="4765.0" y="1152.0" curvePoint="false"/>
  <arcpath id="013" x="4765.0" y="1206.0" curvePoint="false"/>
  <arcpath id="014" x="4425.0" y="1262.0" curvePoint="false"/>
@@ -1557,36 +1549,36 @@
  <arcpath id="019" x="4205.0" y="1536.0" curvePoint="false"/>
  <arcpath id="020" x="4889.0" y="1592.0" curvePoint="false"/>
  <arcpath id="021" x="4889.0" y="1646.0" curvePoint="false"/>
- <arcpath id="022" x="4466.0" y="1702.0" curvePoint="false"/>
- <arcpath id="023" x="4466.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="022" x="4486.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="023" x="4486.0" y="1756.0" curvePoint="false"/>
  <arcpath id="024" x="3305.0" y="1812.0" curvePoint="false"/>
  <arcpath id="025" x="3305.0" y="1866.0" curvePoint="false"/>
  <arcpath id="026" x="1938.8" y="1922.0" curvePoint="false"/>
  <arcpath id="027" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="BallEntersGoal to BallInGoal" source="BallEntersGoal" target="BallInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4884.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4884.0" y="492.0" curvePoint="false"/>
- <arcpath id="002" x="4015.0" y="436.0" curvePoint="false"/>
- <arcpath id="003" x="4015.0" y="382.0" curvePoint="false"/>
- <arcpath id="004" x="4118.333333333333" y="326.0" curvePoint="false"/>
- <arcpath id="005" x="4118.333333333333" y="272.0" curvePoint="false"/>
+ <arcpath id="000" x="4874.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4886.0" y="492.0" curvePoint="false"/>
+ <arcpath id="002" x="4665.0" y="436.0" curvePoint="false"/>
+ <arcpath id="003" x="4665.0" y="382.0" curvePoint="false"/>
+ <arcpath id="004" x="4665.0" y="326.0" curvePoint="false"/>
+ <arcpath id="005" x="4665.0" y="272.0" curvePoint="false"/>
  <arcpath id="006" x="4477.0" y="216.0" curvePoint="false"/>
  <arcpath id="007" x="4477.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallEntersGoal to NOT_BallInCloseGoal" source="BallEntersGoal" target="NOT_BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4884.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4878.0" y="492.0" curvePoint="false"/>
+ <arcpath id="000" x="4874.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4868.0" y="492.0" curvePoint="false"/>
  <arcpath id="002" x="2722.0" y="436.0" curvePoint="false"/>
  <arcpath id="003" x="2716.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallMoving2Goal to BallClearedFromCloseGoal" source="NOT_BallMoving2Goal" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4296.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="4296.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="3867.8571428571427" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="3867.8571428571427" y="326.0" curvePoint="false"/>
- <arcpath id="004" x="3710.7142857142853" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="3710.7142857142853" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="4325.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="4325.0" y="326.0" curvePoint="false"/>
+ <arcpath id="004" x="4591.0" y="382.0" curvePoint="false"/>
+ <arcpath id="005" x="4591.0" y="436.0" curvePoint="false"/>
  <arcpath id="006" x="4469.0" y="492.0" curvePoint="false"/>
  <arcpath id="007" x="4463.0" y="515.0" curvePoint="false"/>
 </arc>
@@ -1595,8 +1587,8 @@
  <arcpath id="001" x="1936.4" y="1922.0" curvePoint="false"/>
  <arcpath id="002" x="3265.0" y="1866.0" curvePoint="false"/>
  <arcpath id="003" x="3265.0" y="1812.0" curvePoint="false"/>
- <arcpath id="004" x="4456.0" y="1756.0" curvePoint="false"/>
- <arcpath id="005" x="4456.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="004" x="4476.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="4476.0" y="1702.0" curvePoint="false"/>
  <arcpath id="006" x="4879.0" y="1646.0" curvePoint="false"/>
  <arcpath id="007" x="4879.0" y="1592.0" curvePoint="false"/>
  <arcpath id="008" x="4165.0" y="1536.0" curvePoint="false"/>
@@ -1607,16 +1599,16 @@
  <arcpath id="013" x="4385.0" y="1262.0" curvePoint="false"/>
  <arcpath id="014" x="4725.0" y="1206.0" curvePoint="false"/>
  <arcpath id="015" x="4725.0" y="1152.0" curvePoint="false"/>
- <arcpath id="016" x="4678.333333333333" y="1096.0" curvePoint="false"/>
- <arcpath id="017" x="4678.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="018" x="4631.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="019" x="4631.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="020" x="4585.0" y="876.0" curvePoint="false"/>
- <arcpath id="021" x="4585.0" y="822.0" curvePoint="false"/>
- <arcpath id="022" x="4538.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="023" x="4538.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="024" x="4491.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="025" x="4491.666666666667" y="602.0" curvePoint="false"/>
+ <arcpath id="016" x="4725.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="017" x="4725.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="018" x="4725.0" y="986.0" curvePoint="false"/>
+ <arcpath id="019" x="4725.0" y="932.0" curvePoint="false"/>
+ <arcpath id="020" x="4725.0" y="876.0" curvePoint="false"/>
+ <arcpath id="021" x="4725.0" y="822.0" curvePoint="false"/>
+ <arcpath id="022" x="4725.0" y="766.0" curvePoint="false"/>
+ <arcpath id="023" x="4725.0" y="712.0" curvePoint="false"/>
+ <arcpath id="024" x="4725.0" y="656.0" curvePoint="false"/>
+ <arcpath id="025" x="4725.0" y="602.0" curvePoint="false"/>
  <arcpath id="026" x="4469.0" y="546.0" curvePoint="false"/>
  <arcpath id="027" x="4463.0" y="515.0" curvePoint="false"/>
 </arc>
@@ -1631,16 +1623,16 @@
  <arcpath id="007" x="3085.0" y="1262.0" curvePoint="false"/>
  <arcpath id="008" x="3965.0" y="1206.0" curvePoint="false"/>
  <arcpath id="009" x="3965.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="4045.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="4045.0" y="1042.0" curvePoint="false"/>
- <arcpath id="012" x="4125.0" y="986.0" curvePoint="false"/>
- <arcpath id="013" x="4125.0" y="932.0" curvePoint="false"/>
- <arcpath id="014" x="4205.0" y="876.0" curvePoint="false"/>
- <arcpath id="015" x="4205.0" y="822.0" curvePoint="false"/>
- <arcpath id="016" x="4285.0" y="766.0" curvePoint="false"/>
- <arcpath id="017" x="4285.0" y="712.0" curvePoint="false"/>
- <arcpath id="018" x="4365.0" y="656.0" curvePoint="false"/>
- <arcpath id="019" x="4365.0" y="602.0" curvePoint="false"/>
+ <arcpath id="010" x="4245.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="011" x="4245.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="012" x="4245.0" y="986.0" curvePoint="false"/>
+ <arcpath id="013" x="4245.0" y="932.0" curvePoint="false"/>
+ <arcpath id="014" x="4245.0" y="876.0" curvePoint="false"/>
+ <arcpath id="015" x="4245.0" y="822.0" curvePoint="false"/>
+ <arcpath id="016" x="4245.0" y="766.0" curvePoint="false"/>
+ <arcpath id="017" x="4245.0" y="712.0" curvePoint="false"/>
+ <arcpath id="018" x="4245.0" y="656.0" curvePoint="false"/>
+ <arcpath id="019" x="4245.0" y="602.0" curvePoint="false"/>
  <arcpath id="020" x="4457.0" y="546.0" curvePoint="false"/>
  <arcpath id="021" x="4463.0" y="515.0" curvePoint="false"/>
 </arc>
@@ -1653,26 +1645,26 @@
 <arc id="BallClearedFromCloseGoal to NOT_BallMoving2Goal" source="BallClearedFromCloseGoal" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4463.0" y="515.0" curvePoint="false"/>
  <arcpath id="001" x="4469.0" y="492.0" curvePoint="false"/>
- <arcpath id="002" x="3710.7142857142853" y="436.0" curvePoint="false"/>
- <arcpath id="003" x="3710.7142857142853" y="382.0" curvePoint="false"/>
- <arcpath id="004" x="3867.8571428571427" y="326.0" curvePoint="false"/>
- <arcpath id="005" x="3867.8571428571427" y="272.0" curvePoint="false"/>
+ <arcpath id="002" x="4591.0" y="436.0" curvePoint="false"/>
+ <arcpath id="003" x="4591.0" y="382.0" curvePoint="false"/>
+ <arcpath id="004" x="4325.0" y="326.0" curvePoint="false"/>
+ <arcpath id="005" x="4325.0" y="272.0" curvePoint="false"/>
  <arcpath id="006" x="4296.0" y="216.0" curvePoint="false"/>
  <arcpath id="007" x="4296.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallClearedFromCloseGoal to NOT_GKHasBall" source="BallClearedFromCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4463.0" y="515.0" curvePoint="false"/>
  <arcpath id="001" x="4469.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="4491.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="4491.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="004" x="4538.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="005" x="4538.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="006" x="4585.0" y="822.0" curvePoint="false"/>
- <arcpath id="007" x="4585.0" y="876.0" curvePoint="false"/>
- <arcpath id="008" x="4631.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="009" x="4631.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="010" x="4678.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="011" x="4678.333333333333" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="4725.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="4725.0" y="656.0" curvePoint="false"/>
+ <arcpath id="004" x="4725.0" y="712.0" curvePoint="false"/>
+ <arcpath id="005" x="4725.0" y="766.0" curvePoint="false"/>
+ <arcpath id="006" x="4725.0" y="822.0" curvePoint="false"/>
+ <arcpath id="007" x="4725.0" y="876.0" curvePoint="false"/>
+ <arcpath id="008" x="4725.0" y="932.0" curvePoint="false"/>
+ <arcpath id="009" x="4725.0" y="986.0" curvePoint="false"/>
+ <arcpath id="010" x="4725.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="011" x="4725.0" y="1096.0" curvePoint="false"/>
  <arcpath id="012" x="4725.0" y="1152.0" curvePoint="false"/>
  <arcpath id="013" x="4725.0" y="1206.0" curvePoint="false"/>
  <arcpath id="014" x="4385.0" y="1262.0" curvePoint="false"/>
@@ -1683,8 +1675,8 @@
  <arcpath id="019" x="4165.0" y="1536.0" curvePoint="false"/>
  <arcpath id="020" x="4879.0" y="1592.0" curvePoint="false"/>
  <arcpath id="021" x="4879.0" y="1646.0" curvePoint="false"/>
- <arcpath id="022" x="4456.0" y="1702.0" curvePoint="false"/>
- <arcpath id="023" x="4456.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="022" x="4476.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="023" x="4476.0" y="1756.0" curvePoint="false"/>
  <arcpath id="024" x="3265.0" y="1812.0" curvePoint="false"/>
  <arcpath id="025" x="3265.0" y="1866.0" curvePoint="false"/>
  <arcpath id="026" x="1936.4" y="1922.0" curvePoint="false"/>
@@ -1693,16 +1685,16 @@
 <arc id="BallClearedFromCloseGoal to BallInPenaltyArea" source="BallClearedFromCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4463.0" y="515.0" curvePoint="false"/>
  <arcpath id="001" x="4463.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="4478.333333333333" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="4478.333333333333" y="656.0" curvePoint="false"/>
- <arcpath id="004" x="4498.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="005" x="4498.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="006" x="4525.0" y="822.0" curvePoint="false"/>
- <arcpath id="007" x="4525.0" y="876.0" curvePoint="false"/>
- <arcpath id="008" x="4555.0" y="932.0" curvePoint="false"/>
- <arcpath id="009" x="4555.0" y="986.0" curvePoint="false"/>
- <arcpath id="010" x="4578.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="011" x="4578.333333333333" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="4605.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="4605.0" y="656.0" curvePoint="false"/>
+ <arcpath id="004" x="4605.0" y="712.0" curvePoint="false"/>
+ <arcpath id="005" x="4605.0" y="766.0" curvePoint="false"/>
+ <arcpath id="006" x="4605.0" y="822.0" curvePoint="false"/>
+ <arcpath id="007" x="4605.0" y="876.0" curvePoint="false"/>
+ <arcpath id="008" x="4605.0" y="932.0" curvePoint="false"/>
+ <arcpath id="009" x="4605.0" y="986.0" curvePoint="false"/>
+ <arcpath id="010" x="4605.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="011" x="4605.0" y="1096.0" curvePoint="false"/>
  <arcpath id="012" x="4605.0" y="1152.0" curvePoint="false"/>
  <arcpath id="013" x="4605.0" y="1206.0" curvePoint="false"/>
  <arcpath id="014" x="4265.0" y="1262.0" curvePoint="false"/>
@@ -1723,20 +1715,20 @@
 <arc id="NOT_BallMoving2Goal to BallLeavesPenaltyArea" source="NOT_BallMoving2Goal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4296.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="4302.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="3987.8571428571427" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="3987.8571428571427" y="326.0" curvePoint="false"/>
- <arcpath id="004" x="3950.7142857142853" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="3950.7142857142853" y="436.0" curvePoint="false"/>
- <arcpath id="006" x="4683.0" y="492.0" curvePoint="false"/>
- <arcpath id="007" x="4689.0" y="515.0" curvePoint="false"/>
+ <arcpath id="002" x="4545.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="4545.0" y="326.0" curvePoint="false"/>
+ <arcpath id="004" x="4601.0" y="382.0" curvePoint="false"/>
+ <arcpath id="005" x="4601.0" y="436.0" curvePoint="false"/>
+ <arcpath id="006" x="4685.0" y="492.0" curvePoint="false"/>
+ <arcpath id="007" x="4679.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallLeavesPenaltyArea" source="NOT_GKHasBall" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="1941.2" y="1922.0" curvePoint="false"/>
  <arcpath id="002" x="3345.0" y="1866.0" curvePoint="false"/>
  <arcpath id="003" x="3345.0" y="1812.0" curvePoint="false"/>
- <arcpath id="004" x="4476.0" y="1756.0" curvePoint="false"/>
- <arcpath id="005" x="4476.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="004" x="4496.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="4496.0" y="1702.0" curvePoint="false"/>
  <arcpath id="006" x="4899.0" y="1646.0" curvePoint="false"/>
  <arcpath id="007" x="4899.0" y="1592.0" curvePoint="false"/>
  <arcpath id="008" x="4425.0" y="1536.0" curvePoint="false"/>
@@ -1747,24 +1739,24 @@
  <arcpath id="013" x="4625.0" y="1262.0" curvePoint="false"/>
  <arcpath id="014" x="5085.0" y="1206.0" curvePoint="false"/>
  <arcpath id="015" x="5085.0" y="1152.0" curvePoint="false"/>
- <arcpath id="016" x="4988.333333333333" y="1096.0" curvePoint="false"/>
- <arcpath id="017" x="4988.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="018" x="4891.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="019" x="4891.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="020" x="4795.0" y="876.0" curvePoint="false"/>
- <arcpath id="021" x="4795.0" y="822.0" curvePoint="false"/>
- <arcpath id="022" x="4698.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="023" x="4698.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="024" x="4601.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="025" x="4601.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="026" x="4695.0" y="546.0" curvePoint="false"/>
- <arcpath id="027" x="4689.0" y="515.0" curvePoint="false"/>
+ <arcpath id="016" x="5085.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="017" x="5085.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="018" x="5085.0" y="986.0" curvePoint="false"/>
+ <arcpath id="019" x="5085.0" y="932.0" curvePoint="false"/>
+ <arcpath id="020" x="5085.0" y="876.0" curvePoint="false"/>
+ <arcpath id="021" x="5085.0" y="822.0" curvePoint="false"/>
+ <arcpath id="022" x="5085.0" y="766.0" curvePoint="false"/>
+ <arcpath id="023" x="5085.0" y="712.0" curvePoint="false"/>
+ <arcpath id="024" x="5085.0" y="656.0" curvePoint="false"/>
+ <arcpath id="025" x="5085.0" y="602.0" curvePoint="false"/>
+ <arcpath id="026" x="4685.0" y="546.0" curvePoint="false"/>
+ <arcpath id="027" x="4679.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInOffGoal to BallLeavesPenaltyArea" source="NOT_BallInOffGoal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4442.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="4442.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="4695.0" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="4689.0" y="515.0" curvePoint="false"/>
+ <arcpath id="002" x="4679.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="4679.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to BallLeavesPenaltyArea" source="BallInPenaltyArea" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4515.0" y="1615.0" curvePoint="false"/>
@@ -1777,42 +1769,42 @@
  <arcpath id="007" x="4185.0" y="1262.0" curvePoint="false"/>
  <arcpath id="008" x="4565.0" y="1206.0" curvePoint="false"/>
  <arcpath id="009" x="4565.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="4555.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="4555.0" y="1042.0" curvePoint="false"/>
- <arcpath id="012" x="4545.0" y="986.0" curvePoint="false"/>
- <arcpath id="013" x="4545.0" y="932.0" curvePoint="false"/>
- <arcpath id="014" x="4535.0" y="876.0" curvePoint="false"/>
- <arcpath id="015" x="4535.0" y="822.0" curvePoint="false"/>
- <arcpath id="016" x="4525.0" y="766.0" curvePoint="false"/>
- <arcpath id="017" x="4525.0" y="712.0" curvePoint="false"/>
- <arcpath id="018" x="4515.0" y="656.0" curvePoint="false"/>
- <arcpath id="019" x="4515.0" y="602.0" curvePoint="false"/>
- <arcpath id="020" x="4689.0" y="546.0" curvePoint="false"/>
- <arcpath id="021" x="4689.0" y="515.0" curvePoint="false"/>
+ <arcpath id="010" x="4565.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="011" x="4565.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="012" x="4565.0" y="986.0" curvePoint="false"/>
+ <arcpath id="013" x="4565.0" y="932.0" curvePoint="false"/>
+ <arcpath id="014" x="4565.0" y="876.0" curvePoint="false"/>
+ <arcpath id="015" x="4565.0" y="822.0" curvePoint="false"/>
+ <arcpath id="016" x="4565.0" y="766.0" curvePoint="false"/>
+ <arcpath id="017" x="4565.0" y="712.0" curvePoint="false"/>
+ <arcpath id="018" x="4565.0" y="656.0" curvePoint="false"/>
+ <arcpath id="019" x="4565.0" y="602.0" curvePoint="false"/>
+ <arcpath id="020" x="4679.0" y="546.0" curvePoint="false"/>
+ <arcpath id="021" x="4679.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to NOT_BallMoving2Goal" source="BallLeavesPenaltyArea" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4689.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4683.0" y="492.0" curvePoint="false"/>
- <arcpath id="002" x="3950.7142857142853" y="436.0" curvePoint="false"/>
- <arcpath id="003" x="3950.7142857142853" y="382.0" curvePoint="false"/>
- <arcpath id="004" x="3987.8571428571427" y="326.0" curvePoint="false"/>
- <arcpath id="005" x="3987.8571428571427" y="272.0" curvePoint="false"/>
+ <arcpath id="000" x="4679.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4685.0" y="492.0" curvePoint="false"/>
+ <arcpath id="002" x="4601.0" y="436.0" curvePoint="false"/>
+ <arcpath id="003" x="4601.0" y="382.0" curvePoint="false"/>
+ <arcpath id="004" x="4545.0" y="326.0" curvePoint="false"/>
+ <arcpath id="005" x="4545.0" y="272.0" curvePoint="false"/>
  <arcpath id="006" x="4302.0" y="216.0" curvePoint="false"/>
  <arcpath id="007" x="4296.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to NOT_GKHasBall" source="BallLeavesPenaltyArea" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4689.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4695.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="4601.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="4601.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="004" x="4698.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="005" x="4698.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="006" x="4795.0" y="822.0" curvePoint="false"/>
- <arcpath id="007" x="4795.0" y="876.0" curvePoint="false"/>
- <arcpath id="008" x="4891.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="009" x="4891.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="010" x="4988.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="011" x="4988.333333333333" y="1096.0" curvePoint="false"/>
+ <arcpath id="000" x="4679.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4685.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="5085.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="5085.0" y="656.0" curvePoint="false"/>
+ <arcpath id="004" x="5085.0" y="712.0" curvePoint="false"/>
+ <arcpath id="005" x="5085.0" y="766.0" curvePoint="false"/>
+ <arcpath id="006" x="5085.0" y="822.0" curvePoint="false"/>
+ <arcpath id="007" x="5085.0" y="876.0" curvePoint="false"/>
+ <arcpath id="008" x="5085.0" y="932.0" curvePoint="false"/>
+ <arcpath id="009" x="5085.0" y="986.0" curvePoint="false"/>
+ <arcpath id="010" x="5085.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="011" x="5085.0" y="1096.0" curvePoint="false"/>
  <arcpath id="012" x="5085.0" y="1152.0" curvePoint="false"/>
  <arcpath id="013" x="5085.0" y="1206.0" curvePoint="false"/>
  <arcpath id="014" x="4625.0" y="1262.0" curvePoint="false"/>
@@ -1823,32 +1815,32 @@
  <arcpath id="019" x="4425.0" y="1536.0" curvePoint="false"/>
  <arcpath id="020" x="4899.0" y="1592.0" curvePoint="false"/>
  <arcpath id="021" x="4899.0" y="1646.0" curvePoint="false"/>
- <arcpath id="022" x="4476.0" y="1702.0" curvePoint="false"/>
- <arcpath id="023" x="4476.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="022" x="4496.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="023" x="4496.0" y="1756.0" curvePoint="false"/>
  <arcpath id="024" x="3345.0" y="1812.0" curvePoint="false"/>
  <arcpath id="025" x="3345.0" y="1866.0" curvePoint="false"/>
  <arcpath id="026" x="1941.2" y="1922.0" curvePoint="false"/>
  <arcpath id="027" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to BallInOffGoal" source="BallLeavesPenaltyArea" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4689.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4689.0" y="492.0" curvePoint="false"/>
+ <arcpath id="000" x="4679.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4673.0" y="492.0" curvePoint="false"/>
  <arcpath id="002" x="4306.0" y="436.0" curvePoint="false"/>
  <arcpath id="003" x="4303.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to NOT_BallInPenaltyArea" source="BallLeavesPenaltyArea" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4689.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="4683.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="4421.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="4421.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="004" x="4338.333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="005" x="4338.333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="006" x="4255.0" y="822.0" curvePoint="false"/>
- <arcpath id="007" x="4255.0" y="876.0" curvePoint="false"/>
- <arcpath id="008" x="4171.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="009" x="4171.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="010" x="4088.333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="011" x="4088.333333333333" y="1096.0" curvePoint="false"/>
+ <arcpath id="000" x="4679.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="4673.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="4285.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="4285.0" y="656.0" curvePoint="false"/>
+ <arcpath id="004" x="4285.0" y="712.0" curvePoint="false"/>
+ <arcpath id="005" x="4285.0" y="766.0" curvePoint="false"/>
+ <arcpath id="006" x="4285.0" y="822.0" curvePoint="false"/>
+ <arcpath id="007" x="4285.0" y="876.0" curvePoint="false"/>
+ <arcpath id="008" x="4285.0" y="932.0" curvePoint="false"/>
+ <arcpath id="009" x="4285.0" y="986.0" curvePoint="false"/>
+ <arcpath id="010" x="4285.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="011" x="4285.0" y="1096.0" curvePoint="false"/>
  <arcpath id="012" x="4005.0" y="1152.0" curvePoint="false"/>
  <arcpath id="013" x="4005.0" y="1206.0" curvePoint="false"/>
  <arcpath id="014" x="3125.0" y="1262.0" curvePoint="false"/>
@@ -1875,16 +1867,16 @@
  <arcpath id="011" x="2845.0" y="1042.0" curvePoint="false"/>
  <arcpath id="012" x="2845.0" y="986.0" curvePoint="false"/>
  <arcpath id="013" x="2845.0" y="932.0" curvePoint="false"/>
- <arcpath id="014" x="2735.0" y="876.0" curvePoint="false"/>
- <arcpath id="015" x="2735.0" y="822.0" curvePoint="false"/>
- <arcpath id="016" x="2625.0" y="766.0" curvePoint="false"/>
- <arcpath id="017" x="2625.0" y="712.0" curvePoint="false"/>
- <arcpath id="018" x="2515.0" y="656.0" curvePoint="false"/>
- <arcpath id="019" x="2515.0" y="602.0" curvePoint="false"/>
- <arcpath id="020" x="2405.0" y="546.0" curvePoint="false"/>
- <arcpath id="021" x="2405.0" y="492.0" curvePoint="false"/>
- <arcpath id="022" x="2295.0" y="436.0" curvePoint="false"/>
- <arcpath id="023" x="2295.0" y="382.0" curvePoint="false"/>
+ <arcpath id="014" x="2845.0" y="876.0" curvePoint="false"/>
+ <arcpath id="015" x="2845.0" y="822.0" curvePoint="false"/>
+ <arcpath id="016" x="2845.0" y="766.0" curvePoint="false"/>
+ <arcpath id="017" x="2845.0" y="712.0" curvePoint="false"/>
+ <arcpath id="018" x="2845.0" y="656.0" curvePoint="false"/>
+ <arcpath id="019" x="2845.0" y="602.0" curvePoint="false"/>
+ <arcpath id="020" x="2845.0" y="546.0" curvePoint="false"/>
+ <arcpath id="021" x="2845.0" y="492.0" curvePoint="false"/>
+ <arcpath id="022" x="2285.0" y="436.0" curvePoint="false"/>
+ <arcpath id="023" x="2285.0" y="382.0" curvePoint="false"/>
  <arcpath id="024" x="2203.0" y="326.0" curvePoint="false"/>
  <arcpath id="025" x="2203.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1897,16 +1889,16 @@
 <arc id="BlockedBallLosesSpeed to BallStopped" source="BlockedBallLosesSpeed" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2203.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="2203.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="2295.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="2295.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="2405.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="2405.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="2515.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="2515.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="2625.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="2625.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="2735.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="2735.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="2285.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="2285.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="2845.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="2845.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="2845.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="2845.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="2845.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="2845.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="2845.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="2845.0" y="876.0" curvePoint="false"/>
  <arcpath id="012" x="2845.0" y="932.0" curvePoint="false"/>
  <arcpath id="013" x="2845.0" y="986.0" curvePoint="false"/>
  <arcpath id="014" x="2845.0" y="1042.0" curvePoint="false"/>
@@ -1930,29 +1922,29 @@
 </arc>
 <arc id="NOT_GKHasBall to OpponentRecoversBall" source="NOT_GKHasBall" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1926.8" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="2495.0" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="2495.0" y="1812.0" curvePoint="false"/>
- <arcpath id="004" x="3618.0" y="1756.0" curvePoint="false"/>
- <arcpath id="005" x="3618.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="1924.4" y="1922.0" curvePoint="false"/>
+ <arcpath id="002" x="3065.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="3065.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="004" x="3638.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="3638.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallStopped to OpponentRecoversBall" source="BallStopped" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3493.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3493.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3615.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3618.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3635.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="3638.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentRecoversBall to NOT_GKHasBall" source="OpponentRecoversBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3618.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3618.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="2495.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="2495.0" y="1866.0" curvePoint="false"/>
- <arcpath id="004" x="1926.8" y="1922.0" curvePoint="false"/>
+ <arcpath id="000" x="3638.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3638.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="3065.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="3065.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="004" x="1924.4" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentRecoversBall to NOT_BallStopped" source="OpponentRecoversBall" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3618.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3621.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3638.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3641.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3609.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3618.0" y="1615.0" curvePoint="false"/>
 </arc>
@@ -2039,54 +2031,54 @@
 <arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2931.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4850.6" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4853.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4880.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4883.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4515.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4527.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4865.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4853.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4895.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4883.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4056.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4065.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4860.2" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4853.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4890.2" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4883.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKInGoal to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKInGoal" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2683.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2686.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4841.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4853.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4871.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4883.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4853.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4850.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4883.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4880.6" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="2931.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4853.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4865.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4883.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4895.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4527.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4515.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4853.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4855.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4883.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4885.4" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3912.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3903.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to NOT_GKInGoal" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4853.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4845.8" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4883.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4875.8" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="2793.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2787.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
- <arcpath id="001" x="2913.8571428571427" y="1646.0" curvePoint="false"/>
+ <arcpath id="001" x="2910.4285714285716" y="1646.0" curvePoint="false"/>
  <arcpath id="002" x="2220.6" y="1702.0" curvePoint="false"/>
  <arcpath id="003" x="2223.0" y="1725.0" curvePoint="false"/>
 </arc>
@@ -2111,7 +2103,7 @@
 <arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2223.0" y="1725.0" curvePoint="false"/>
  <arcpath id="001" x="2220.6" y="1702.0" curvePoint="false"/>
- <arcpath id="002" x="2913.8571428571427" y="1646.0" curvePoint="false"/>
+ <arcpath id="002" x="2910.4285714285716" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -2135,48 +2127,48 @@
 <arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2927.5714285714284" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4492.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4504.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4522.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4534.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="BallInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4515.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4522.2" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4516.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4504.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4546.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4534.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInPenaltyArea to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="NOT_GKInPenaltyArea" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4056.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4059.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4501.6" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4504.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4531.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4534.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKInOffGoal to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="GKInOffGoal" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4237.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4240.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4506.4" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4504.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4536.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4534.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4504.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4492.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4534.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4522.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="2927.5714285714284" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4504.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4516.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4534.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4546.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4522.2" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4515.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to GKInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4504.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4496.8" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4534.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4526.8" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3906.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3903.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to NOT_GKInOffGoal" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="NOT_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4504.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4511.2" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4534.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4541.2" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4365.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4362.0" y="1615.0" curvePoint="false"/>
 </arc>
@@ -2189,16 +2181,16 @@
 <arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInGoal" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2563.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="2551.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="2138.3333333333335" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="2138.3333333333335" y="546.0" curvePoint="false"/>
- <arcpath id="004" x="1731.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="005" x="1731.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="006" x="1325.0" y="712.0" curvePoint="false"/>
- <arcpath id="007" x="1325.0" y="766.0" curvePoint="false"/>
- <arcpath id="008" x="918.3333333333335" y="822.0" curvePoint="false"/>
- <arcpath id="009" x="918.3333333333335" y="876.0" curvePoint="false"/>
- <arcpath id="010" x="511.6666666666666" y="932.0" curvePoint="false"/>
- <arcpath id="011" x="511.6666666666666" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="105.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="105.0" y="546.0" curvePoint="false"/>
+ <arcpath id="004" x="105.0" y="602.0" curvePoint="false"/>
+ <arcpath id="005" x="105.0" y="656.0" curvePoint="false"/>
+ <arcpath id="006" x="105.0" y="712.0" curvePoint="false"/>
+ <arcpath id="007" x="105.0" y="766.0" curvePoint="false"/>
+ <arcpath id="008" x="105.0" y="822.0" curvePoint="false"/>
+ <arcpath id="009" x="105.0" y="876.0" curvePoint="false"/>
+ <arcpath id="010" x="105.0" y="932.0" curvePoint="false"/>
+ <arcpath id="011" x="105.0" y="986.0" curvePoint="false"/>
  <arcpath id="012" x="105.0" y="1042.0" curvePoint="false"/>
  <arcpath id="013" x="105.0" y="1096.0" curvePoint="false"/>
  <arcpath id="014" x="105.0" y="1152.0" curvePoint="false"/>
@@ -2247,16 +2239,16 @@
  <arcpath id="011" x="105.0" y="1152.0" curvePoint="false"/>
  <arcpath id="012" x="105.0" y="1096.0" curvePoint="false"/>
  <arcpath id="013" x="105.0" y="1042.0" curvePoint="false"/>
- <arcpath id="014" x="511.6666666666666" y="986.0" curvePoint="false"/>
- <arcpath id="015" x="511.6666666666666" y="932.0" curvePoint="false"/>
- <arcpath id="016" x="918.3333333333335" y="876.0" curvePoint="false"/>
- <arcpath id="017" x="918.3333333333335" y="822.0" curvePoint="false"/>
- <arcpath id="018" x="1325.0" y="766.0" curvePoint="false"/>
- <arcpath id="019" x="1325.0" y="712.0" curvePoint="false"/>
- <arcpath id="020" x="1731.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="021" x="1731.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="022" x="2138.3333333333335" y="546.0" curvePoint="false"/>
- <arcpath id="023" x="2138.3333333333335" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="105.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="105.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="105.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="105.0" y="822.0" curvePoint="false"/>
+ <arcpath id="018" x="105.0" y="766.0" curvePoint="false"/>
+ <arcpath id="019" x="105.0" y="712.0" curvePoint="false"/>
+ <arcpath id="020" x="105.0" y="656.0" curvePoint="false"/>
+ <arcpath id="021" x="105.0" y="602.0" curvePoint="false"/>
+ <arcpath id="022" x="105.0" y="546.0" curvePoint="false"/>
+ <arcpath id="023" x="105.0" y="492.0" curvePoint="false"/>
  <arcpath id="024" x="2551.0" y="436.0" curvePoint="false"/>
  <arcpath id="025" x="2563.0" y="405.0" curvePoint="false"/>
 </arc>
@@ -2275,22 +2267,22 @@
 <arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2920.714285714286" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3078.6" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3081.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3098.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="3101.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2563.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="2560.6" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="2508.3333333333335" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="2508.3333333333335" y="546.0" curvePoint="false"/>
- <arcpath id="004" x="2471.6666666666665" y="602.0" curvePoint="false"/>
- <arcpath id="005" x="2471.6666666666665" y="656.0" curvePoint="false"/>
- <arcpath id="006" x="2435.0" y="712.0" curvePoint="false"/>
- <arcpath id="007" x="2435.0" y="766.0" curvePoint="false"/>
- <arcpath id="008" x="2398.3333333333335" y="822.0" curvePoint="false"/>
- <arcpath id="009" x="2398.3333333333335" y="876.0" curvePoint="false"/>
- <arcpath id="010" x="2361.6666666666665" y="932.0" curvePoint="false"/>
- <arcpath id="011" x="2361.6666666666665" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="2505.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="2505.0" y="546.0" curvePoint="false"/>
+ <arcpath id="004" x="2425.0" y="602.0" curvePoint="false"/>
+ <arcpath id="005" x="2425.0" y="656.0" curvePoint="false"/>
+ <arcpath id="006" x="2365.0" y="712.0" curvePoint="false"/>
+ <arcpath id="007" x="2365.0" y="766.0" curvePoint="false"/>
+ <arcpath id="008" x="2365.0" y="822.0" curvePoint="false"/>
+ <arcpath id="009" x="2365.0" y="876.0" curvePoint="false"/>
+ <arcpath id="010" x="2325.0" y="932.0" curvePoint="false"/>
+ <arcpath id="011" x="2325.0" y="986.0" curvePoint="false"/>
  <arcpath id="012" x="2325.0" y="1042.0" curvePoint="false"/>
  <arcpath id="013" x="2325.0" y="1096.0" curvePoint="false"/>
  <arcpath id="014" x="1765.0" y="1152.0" curvePoint="false"/>
@@ -2303,30 +2295,30 @@
  <arcpath id="021" x="2545.0" y="1536.0" curvePoint="false"/>
  <arcpath id="022" x="3193.0" y="1592.0" curvePoint="false"/>
  <arcpath id="023" x="3193.0" y="1646.0" curvePoint="false"/>
- <arcpath id="024" x="3083.4" y="1702.0" curvePoint="false"/>
- <arcpath id="025" x="3081.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="024" x="3103.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="025" x="3101.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1562.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1571.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3073.8" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3081.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3093.8" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="3101.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPenaltyArea to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="GKInPenaltyArea" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3903.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3900.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3088.2" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3081.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3108.2" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="3101.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3081.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3078.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3101.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3098.6" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="2920.714285714286" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3081.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3083.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3101.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3103.4" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3193.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3193.0" y="1592.0" curvePoint="false"/>
  <arcpath id="004" x="2545.0" y="1536.0" curvePoint="false"/>
@@ -2339,50 +2331,50 @@
  <arcpath id="011" x="1765.0" y="1152.0" curvePoint="false"/>
  <arcpath id="012" x="2325.0" y="1096.0" curvePoint="false"/>
  <arcpath id="013" x="2325.0" y="1042.0" curvePoint="false"/>
- <arcpath id="014" x="2361.6666666666665" y="986.0" curvePoint="false"/>
- <arcpath id="015" x="2361.6666666666665" y="932.0" curvePoint="false"/>
- <arcpath id="016" x="2398.3333333333335" y="876.0" curvePoint="false"/>
- <arcpath id="017" x="2398.3333333333335" y="822.0" curvePoint="false"/>
- <arcpath id="018" x="2435.0" y="766.0" curvePoint="false"/>
- <arcpath id="019" x="2435.0" y="712.0" curvePoint="false"/>
- <arcpath id="020" x="2471.6666666666665" y="656.0" curvePoint="false"/>
- <arcpath id="021" x="2471.6666666666665" y="602.0" curvePoint="false"/>
- <arcpath id="022" x="2508.3333333333335" y="546.0" curvePoint="false"/>
- <arcpath id="023" x="2508.3333333333335" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="2325.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="2325.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="2365.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="2365.0" y="822.0" curvePoint="false"/>
+ <arcpath id="018" x="2365.0" y="766.0" curvePoint="false"/>
+ <arcpath id="019" x="2365.0" y="712.0" curvePoint="false"/>
+ <arcpath id="020" x="2425.0" y="656.0" curvePoint="false"/>
+ <arcpath id="021" x="2425.0" y="602.0" curvePoint="false"/>
+ <arcpath id="022" x="2505.0" y="546.0" curvePoint="false"/>
+ <arcpath id="023" x="2505.0" y="492.0" curvePoint="false"/>
  <arcpath id="024" x="2560.6" y="436.0" curvePoint="false"/>
  <arcpath id="025" x="2563.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3081.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3069.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3101.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3089.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="1432.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="1423.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to NOT_GKInPenaltyArea" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="NOT_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3081.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3093.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3101.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3113.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4053.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4056.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2917.285714285714" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2748.4" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2746.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="2768.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2766.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2563.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="2555.8" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="2341.6666666666665" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="2341.6666666666665" y="546.0" curvePoint="false"/>
- <arcpath id="004" x="2138.3333333333335" y="602.0" curvePoint="false"/>
- <arcpath id="005" x="2138.3333333333335" y="656.0" curvePoint="false"/>
- <arcpath id="006" x="1935.0" y="712.0" curvePoint="false"/>
- <arcpath id="007" x="1935.0" y="766.0" curvePoint="false"/>
- <arcpath id="008" x="1731.666666666667" y="822.0" curvePoint="false"/>
- <arcpath id="009" x="1731.666666666667" y="876.0" curvePoint="false"/>
- <arcpath id="010" x="1528.333333333333" y="932.0" curvePoint="false"/>
- <arcpath id="011" x="1528.333333333333" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="1165.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="1165.0" y="546.0" curvePoint="false"/>
+ <arcpath id="004" x="1205.0" y="602.0" curvePoint="false"/>
+ <arcpath id="005" x="1205.0" y="656.0" curvePoint="false"/>
+ <arcpath id="006" x="1205.0" y="712.0" curvePoint="false"/>
+ <arcpath id="007" x="1205.0" y="766.0" curvePoint="false"/>
+ <arcpath id="008" x="1205.0" y="822.0" curvePoint="false"/>
+ <arcpath id="009" x="1205.0" y="876.0" curvePoint="false"/>
+ <arcpath id="010" x="1145.0" y="932.0" curvePoint="false"/>
+ <arcpath id="011" x="1145.0" y="986.0" curvePoint="false"/>
  <arcpath id="012" x="1325.0" y="1042.0" curvePoint="false"/>
  <arcpath id="013" x="1325.0" y="1096.0" curvePoint="false"/>
  <arcpath id="014" x="1005.0" y="1152.0" curvePoint="false"/>
@@ -2395,30 +2387,30 @@
  <arcpath id="021" x="2125.0" y="1536.0" curvePoint="false"/>
  <arcpath id="022" x="2003.0" y="1592.0" curvePoint="false"/>
  <arcpath id="023" x="2003.0" y="1646.0" curvePoint="false"/>
- <arcpath id="024" x="2743.6" y="1702.0" curvePoint="false"/>
- <arcpath id="025" x="2746.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="024" x="2763.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="025" x="2766.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInCloseGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="NOT_GKInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1562.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1565.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2738.8" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2746.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="2758.8" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2766.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKInOffGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="GKInOffGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4237.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4234.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2753.2" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2746.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="2773.2" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2766.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2746.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="2748.4" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="2766.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="2768.4" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="2917.285714285714" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2746.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="2743.6" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="2766.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="2763.6" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="2003.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2003.0" y="1592.0" curvePoint="false"/>
  <arcpath id="004" x="2125.0" y="1536.0" curvePoint="false"/>
@@ -2431,93 +2423,93 @@
  <arcpath id="011" x="1005.0" y="1152.0" curvePoint="false"/>
  <arcpath id="012" x="1325.0" y="1096.0" curvePoint="false"/>
  <arcpath id="013" x="1325.0" y="1042.0" curvePoint="false"/>
- <arcpath id="014" x="1528.333333333333" y="986.0" curvePoint="false"/>
- <arcpath id="015" x="1528.333333333333" y="932.0" curvePoint="false"/>
- <arcpath id="016" x="1731.666666666667" y="876.0" curvePoint="false"/>
- <arcpath id="017" x="1731.666666666667" y="822.0" curvePoint="false"/>
- <arcpath id="018" x="1935.0" y="766.0" curvePoint="false"/>
- <arcpath id="019" x="1935.0" y="712.0" curvePoint="false"/>
- <arcpath id="020" x="2138.3333333333335" y="656.0" curvePoint="false"/>
- <arcpath id="021" x="2138.3333333333335" y="602.0" curvePoint="false"/>
- <arcpath id="022" x="2341.6666666666665" y="546.0" curvePoint="false"/>
- <arcpath id="023" x="2341.6666666666665" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="1145.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="1145.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="1205.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="1205.0" y="822.0" curvePoint="false"/>
+ <arcpath id="018" x="1205.0" y="766.0" curvePoint="false"/>
+ <arcpath id="019" x="1205.0" y="712.0" curvePoint="false"/>
+ <arcpath id="020" x="1205.0" y="656.0" curvePoint="false"/>
+ <arcpath id="021" x="1205.0" y="602.0" curvePoint="false"/>
+ <arcpath id="022" x="1165.0" y="546.0" curvePoint="false"/>
+ <arcpath id="023" x="1165.0" y="492.0" curvePoint="false"/>
  <arcpath id="024" x="2555.8" y="436.0" curvePoint="false"/>
  <arcpath id="025" x="2563.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to GKInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2746.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="2734.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="2766.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="2754.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="1426.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="1423.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to NOT_GKInOffGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="NOT_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2746.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="2758.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="2766.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="2778.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="4359.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="4362.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInGoal to GKLeavesPosition" source="NOT_GKInGoal" target="GKLeavesPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2787.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2787.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2592.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2586.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="2612.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2606.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPosition to GKLeavesPosition" source="GKInPosition" target="GKLeavesPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1729.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1729.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2580.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2586.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="2600.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2606.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKLeavesPosition to NOT_GKInGoal" source="GKLeavesPosition" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2586.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="2592.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="2606.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="2612.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="2787.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="2787.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GKLeavesPosition to NOT_GKInPosition" source="GKLeavesPosition" target="NOT_GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2586.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="2586.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="2606.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="2606.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="1861.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="1861.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallMovesAwayFromGK" source="NOT_GKHasBall" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1922.0" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="2420.0" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="2420.0" y="1812.0" curvePoint="false"/>
- <arcpath id="004" x="4147.0" y="1756.0" curvePoint="false"/>
- <arcpath id="005" x="4147.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="1931.6" y="1922.0" curvePoint="false"/>
+ <arcpath id="002" x="3185.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="3185.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="004" x="4167.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="4167.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to BallMovesAwayFromGK" source="NOT_BallStopped" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3618.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3621.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4153.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4147.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4173.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4167.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to BallMovesAwayFromGK" source="GKClose2Ball" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2924.1428571428573" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="4141.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="4147.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="4161.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4167.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallMovesAwayFromGK to NOT_GKHasBall" source="BallMovesAwayFromGK" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4147.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4147.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="2420.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="2420.0" y="1866.0" curvePoint="false"/>
- <arcpath id="004" x="1922.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="000" x="4167.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4167.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="3185.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="3185.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="004" x="1931.6" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="BallMovesAwayFromGK to NOT_BallStopped" source="BallMovesAwayFromGK" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4147.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4153.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="4167.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4173.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3621.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3618.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallMovesAwayFromGK to NOT_GKClose2Ball" source="BallMovesAwayFromGK" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4147.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="4147.0" y="1702.0" curvePoint="false"/>
- <arcpath id="002" x="3060.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="000" x="4167.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="4167.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="002" x="3054.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3051.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallMoving2Goal to GKStartsMoving" source="BallMoving2Goal" target="GKStartsMoving"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -2545,1756 +2537,1772 @@
  <arcpath id="003" x="5514.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GameStart to GameEnds" source="GameStart" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5653.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="5653.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="5543.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="5549.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="83.0" y="3053.0" curvePoint="false"/>
+ <arcpath id="001" x="83.0" y="3084.0" curvePoint="false"/>
+ <arcpath id="002" x="117.0" y="3140.0" curvePoint="false"/>
+ <arcpath id="003" x="123.0" y="3163.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GameOver to GameEnds" source="NOT_GameOver" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6007.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="6007.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="5555.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="5549.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="298.0" y="3053.0" curvePoint="false"/>
+ <arcpath id="001" x="298.0" y="3084.0" curvePoint="false"/>
+ <arcpath id="002" x="129.0" y="3140.0" curvePoint="false"/>
+ <arcpath id="003" x="123.0" y="3163.0" curvePoint="false"/>
 </arc>
 <arc id="GameEnds to GameStart" source="GameEnds" target="GameStart"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5549.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="5543.0" y="272.0" curvePoint="false"/>
- <arcpath id="002" x="5653.0" y="216.0" curvePoint="false"/>
- <arcpath id="003" x="5653.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="123.0" y="3163.0" curvePoint="false"/>
+ <arcpath id="001" x="117.0" y="3140.0" curvePoint="false"/>
+ <arcpath id="002" x="83.0" y="3084.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="3053.0" curvePoint="false"/>
 </arc>
 <arc id="GameEnds to GameOver" source="GameEnds" target="GameOver"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5549.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="5549.0" y="272.0" curvePoint="false"/>
- <arcpath id="002" x="5903.0" y="216.0" curvePoint="false"/>
- <arcpath id="003" x="5903.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="123.0" y="3163.0" curvePoint="false"/>
+ <arcpath id="001" x="123.0" y="3140.0" curvePoint="false"/>
+ <arcpath id="002" x="194.0" y="3084.0" curvePoint="false"/>
+ <arcpath id="003" x="194.0" y="3053.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to GKLosesSightOfBall" source="NOT_GKHasBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1924.4" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="2439.285714285714" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="2439.285714285714" y="1812.0" curvePoint="false"/>
- <arcpath id="004" x="3444.0" y="1756.0" curvePoint="false"/>
- <arcpath id="005" x="3444.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="1922.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="002" x="3025.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="3025.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="004" x="3464.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="3464.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to GKLosesSightOfBall" source="GKSeeBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3246.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3441.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="3444.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="3461.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="3464.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKLosesSightOfBall to NOT_GKHasBall" source="GKLosesSightOfBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3444.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3444.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="2439.285714285714" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="2439.285714285714" y="1866.0" curvePoint="false"/>
- <arcpath id="004" x="1924.4" y="1922.0" curvePoint="false"/>
+ <arcpath id="000" x="3464.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3464.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="3025.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="3025.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="004" x="1922.0" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="GKLosesSightOfBall to NOT_GKSeeBall" source="GKLosesSightOfBall" target="NOT_GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3444.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="3447.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="3464.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="3467.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3351.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3354.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKSeeBall to GKSeesBallAgain" source="NOT_GKSeeBall" target="GKSeesBallAgain"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3354.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3357.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="5184.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="5181.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="002" x="5214.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="5211.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeesBallAgain to GKSeeBall" source="GKSeesBallAgain" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5181.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="5178.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="5211.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="5208.0" y="1702.0" curvePoint="false"/>
  <arcpath id="002" x="3252.0" y="1646.0" curvePoint="false"/>
  <arcpath id="003" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.CloseTheShotAngle to CloseTheShotAngle.GKClose2Ball" source="action.CloseTheShotAngle" target="CloseTheShotAngle.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12070.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12064.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="8225.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="8225.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="11584.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="11578.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="7739.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="7739.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to CloseTheShotAngle.GKClose2Ball" source="GKSeeBall" target="CloseTheShotAngle.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3235.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="8231.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="8225.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="7745.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="7739.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to CloseTheShotAngle.GKClose2Ball" source="NOT_GKClose2Ball" target="CloseTheShotAngle.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3051.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3051.0" y="1592.0" curvePoint="false"/>
  <arcpath id="002" x="3051.0" y="1544.0" curvePoint="false"/>
- <arcpath id="003" x="8225.0" y="1544.0" curvePoint="false"/>
- <arcpath id="004" x="8225.0" y="1536.0" curvePoint="false"/>
- <arcpath id="005" x="8225.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="003" x="7739.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="004" x="7739.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="7739.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.GKClose2Ball to action.CloseTheShotAngle" source="CloseTheShotAngle.GKClose2Ball" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8225.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8225.0" y="1482.0" curvePoint="false"/>
- <arcpath id="002" x="12064.0" y="1426.0" curvePoint="false"/>
- <arcpath id="003" x="12070.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="7739.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7739.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="002" x="11578.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="11584.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.GKClose2Ball to GKSeeBall" source="CloseTheShotAngle.GKClose2Ball" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8225.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8231.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="7739.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7745.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="3235.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.GKClose2Ball to GKClose2Ball" source="CloseTheShotAngle.GKClose2Ball" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8225.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8219.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="7739.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7733.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="2907.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.CloseTheShotAngle to CloseTheShotAngle.BallStopped" source="action.CloseTheShotAngle" target="CloseTheShotAngle.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12070.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12070.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="9459.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="9459.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="11584.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="11584.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="8973.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="8973.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to CloseTheShotAngle.BallStopped" source="GKSeeBall" target="CloseTheShotAngle.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3255.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="9453.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="9459.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8967.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8973.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to CloseTheShotAngle.BallStopped" source="NOT_BallStopped" target="CloseTheShotAngle.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3618.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3624.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="9465.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="9459.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8979.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8973.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.BallStopped to action.CloseTheShotAngle" source="CloseTheShotAngle.BallStopped" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9459.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9459.0" y="1482.0" curvePoint="false"/>
- <arcpath id="002" x="12070.0" y="1426.0" curvePoint="false"/>
- <arcpath id="003" x="12070.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="8973.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8973.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="002" x="11584.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="11584.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.BallStopped to GKSeeBall" source="CloseTheShotAngle.BallStopped" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9459.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9453.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8973.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8967.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="3255.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.BallStopped to BallStopped" source="CloseTheShotAngle.BallStopped" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9459.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9459.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8973.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8973.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="3499.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="3493.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.KickBall to KickBall.NOT_GKHasBall" source="action.KickBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12097.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="12094.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="8042.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="8039.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11621.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11618.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="7556.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="7553.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to KickBall.NOT_GKHasBall" source="GKSeeBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3234.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2041.6666666666665" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2041.6666666666665" y="1756.0" curvePoint="false"/>
- <arcpath id="004" x="8036.0" y="1812.0" curvePoint="false"/>
- <arcpath id="005" x="8039.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="2165.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2165.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="004" x="7550.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="005" x="7553.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to KickBall.NOT_GKHasBall" source="GKHasBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1823.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="1817.0" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="8036.0" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="8039.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="7550.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="7553.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to action.KickBall" source="KickBall.NOT_GKHasBall" target="action.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8039.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="8042.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="12094.0" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="12097.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="7553.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="7556.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="11618.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="003" x="11621.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to GKSeeBall" source="KickBall.NOT_GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8039.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="8036.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="2041.6666666666665" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="2041.6666666666665" y="1702.0" curvePoint="false"/>
+ <arcpath id="000" x="7553.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="7550.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="2165.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="003" x="2165.0" y="1702.0" curvePoint="false"/>
  <arcpath id="004" x="3234.0" y="1646.0" curvePoint="false"/>
  <arcpath id="005" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to NOT_GKHasBall" source="KickBall.NOT_GKHasBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8039.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="8042.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="000" x="7553.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="7556.0" y="1866.0" curvePoint="false"/>
  <arcpath id="002" x="1943.6" y="1922.0" curvePoint="false"/>
  <arcpath id="003" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to CatchBall.GKHasBall" source="action.CatchBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12250.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="12238.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="8247.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="8241.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11784.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11772.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="7761.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="7755.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to CatchBall.GKHasBall" source="GKSeeBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3240.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2188.636363636364" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2188.636363636364" y="1756.0" curvePoint="false"/>
- <arcpath id="004" x="8241.0" y="1812.0" curvePoint="false"/>
- <arcpath id="005" x="8241.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="2578.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2578.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="004" x="2578.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="005" x="7755.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="006" x="7755.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="007" x="7755.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to CatchBall.GKHasBall" source="GKClose2Ball" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
- <arcpath id="001" x="2910.4285714285716" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="2075.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="2075.0" y="1756.0" curvePoint="false"/>
- <arcpath id="004" x="8235.0" y="1812.0" curvePoint="false"/>
- <arcpath id="005" x="8241.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="2913.8571428571427" y="1646.0" curvePoint="false"/>
+ <arcpath id="002" x="2568.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2568.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="004" x="2568.0" y="1760.0" curvePoint="false"/>
+ <arcpath id="005" x="7749.0" y="1760.0" curvePoint="false"/>
+ <arcpath id="006" x="7749.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="007" x="7755.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to CatchBall.GKHasBall" source="NOT_GKHasBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="1946.0" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="8244.0" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="8241.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="7758.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="7755.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to action.CatchBall" source="CatchBall.GKHasBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8241.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="8247.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="12238.0" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="12250.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="7755.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="7761.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="11772.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="003" x="11784.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKSeeBall" source="CatchBall.GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8241.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="8241.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="2188.636363636364" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="2188.636363636364" y="1702.0" curvePoint="false"/>
- <arcpath id="004" x="3240.0" y="1646.0" curvePoint="false"/>
- <arcpath id="005" x="3243.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="7755.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="7755.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="7755.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="003" x="2578.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="004" x="2578.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="2578.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="006" x="3240.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="007" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKClose2Ball" source="CatchBall.GKHasBall" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8241.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="8235.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="2075.0" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="2075.0" y="1702.0" curvePoint="false"/>
- <arcpath id="004" x="2910.4285714285716" y="1646.0" curvePoint="false"/>
- <arcpath id="005" x="2919.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="7755.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="7749.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="7749.0" y="1760.0" curvePoint="false"/>
+ <arcpath id="003" x="2568.0" y="1760.0" curvePoint="false"/>
+ <arcpath id="004" x="2568.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="005" x="2568.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="006" x="2913.8571428571427" y="1646.0" curvePoint="false"/>
+ <arcpath id="007" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKHasBall" source="CatchBall.GKHasBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8241.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="8238.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="000" x="7755.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="7752.0" y="1866.0" curvePoint="false"/>
  <arcpath id="002" x="1823.0" y="1922.0" curvePoint="false"/>
  <arcpath id="003" x="1823.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" source="action.DefendOnGoalLine" target="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12590.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12578.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="7859.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="7859.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12104.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12092.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="7373.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="7373.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" source="GKSeeBall" target="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3231.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="7871.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="7859.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="7385.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="7373.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPosition to DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" source="GKInPosition" target="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1729.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1721.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="7856.6" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="7859.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="7370.6" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="7373.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInGoal to DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" source="NOT_GKInGoal" target="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2787.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2781.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="7866.2" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="7859.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="7380.2" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="7373.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKInCloseGoal to DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" source="GKInCloseGoal" target="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1423.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1423.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="7847.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="7859.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="7361.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="7373.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal to action.DefendOnGoalLine" source="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7859.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="7859.0" y="1482.0" curvePoint="false"/>
- <arcpath id="002" x="12578.0" y="1426.0" curvePoint="false"/>
- <arcpath id="003" x="12590.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="7373.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7373.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="002" x="12092.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="12104.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal to GKSeeBall" source="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7859.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="7871.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="7373.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7385.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="3231.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal to GKInPosition" source="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7859.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="7856.6" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="7373.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7370.6" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="1721.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="1729.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal to GKInGoal" source="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" target="GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7859.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="7861.4" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="7373.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7375.4" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="2677.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="2683.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal to NOT_GKInCloseGoal" source="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" target="NOT_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7859.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="7851.8" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="7373.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7365.8" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="1562.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="1562.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" source="action.DefendOnGoalLine" target="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12590.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12586.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="8737.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="8737.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12104.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12100.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="8251.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="8251.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" source="GKSeeBall" target="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3243.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="8739.4" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="8737.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8253.4" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8251.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPosition to DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" source="GKInPosition" target="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1729.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1729.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="8725.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="8737.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8239.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8251.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInGoal to DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" source="NOT_GKInGoal" target="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2787.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2787.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="2787.0" y="1552.0" curvePoint="false"/>
- <arcpath id="003" x="8734.6" y="1552.0" curvePoint="false"/>
- <arcpath id="004" x="8734.6" y="1536.0" curvePoint="false"/>
- <arcpath id="005" x="8737.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8248.6" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8251.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPenaltyArea to DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" source="GKInPenaltyArea" target="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3903.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3903.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="8744.2" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="8737.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8258.2" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8251.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea to action.DefendOnGoalLine" source="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8737.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8737.0" y="1482.0" curvePoint="false"/>
- <arcpath id="002" x="12586.0" y="1426.0" curvePoint="false"/>
- <arcpath id="003" x="12590.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="8251.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8251.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="002" x="12100.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="12104.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea to GKSeeBall" source="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8737.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8739.4" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8251.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8253.4" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="3243.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea to GKInPosition" source="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8737.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8725.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8251.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8239.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="1729.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="1729.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea to GKInGoal" source="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" target="GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8737.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8729.8" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="8729.8" y="1548.0" curvePoint="false"/>
- <arcpath id="003" x="2683.0" y="1548.0" curvePoint="false"/>
- <arcpath id="004" x="2683.0" y="1592.0" curvePoint="false"/>
- <arcpath id="005" x="2683.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="8251.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8243.8" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="2683.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="2683.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea to NOT_GKInPenaltyArea" source="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" target="NOT_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8737.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8749.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8251.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8263.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="4056.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="4056.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.GKInGoal.from_GKInOffGoal" source="action.DefendOnGoalLine" target="DefendOnGoalLine.GKInGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12590.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12590.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="9117.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="9117.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12104.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12104.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="8631.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="8631.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to DefendOnGoalLine.GKInGoal.from_GKInOffGoal" source="GKSeeBall" target="DefendOnGoalLine.GKInGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3251.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="3251.0" y="1568.0" curvePoint="false"/>
- <arcpath id="003" x="9119.4" y="1568.0" curvePoint="false"/>
- <arcpath id="004" x="9119.4" y="1536.0" curvePoint="false"/>
- <arcpath id="005" x="9117.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="3251.0" y="1560.0" curvePoint="false"/>
+ <arcpath id="003" x="8633.4" y="1560.0" curvePoint="false"/>
+ <arcpath id="004" x="8633.4" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="8631.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPosition to DefendOnGoalLine.GKInGoal.from_GKInOffGoal" source="GKInPosition" target="DefendOnGoalLine.GKInGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1729.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1733.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="9105.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="9117.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8619.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8631.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInGoal to DefendOnGoalLine.GKInGoal.from_GKInOffGoal" source="NOT_GKInGoal" target="DefendOnGoalLine.GKInGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2787.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2793.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="2793.0" y="1564.0" curvePoint="false"/>
- <arcpath id="003" x="9114.6" y="1564.0" curvePoint="false"/>
- <arcpath id="004" x="9114.6" y="1536.0" curvePoint="false"/>
- <arcpath id="005" x="9117.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="2793.0" y="1556.0" curvePoint="false"/>
+ <arcpath id="003" x="8628.6" y="1556.0" curvePoint="false"/>
+ <arcpath id="004" x="8628.6" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="8631.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKInOffGoal to DefendOnGoalLine.GKInGoal.from_GKInOffGoal" source="GKInOffGoal" target="DefendOnGoalLine.GKInGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4237.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4237.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="9124.2" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="9117.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8638.2" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8631.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal to action.DefendOnGoalLine" source="DefendOnGoalLine.GKInGoal.from_GKInOffGoal" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9117.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9117.0" y="1482.0" curvePoint="false"/>
- <arcpath id="002" x="12590.0" y="1426.0" curvePoint="false"/>
- <arcpath id="003" x="12590.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="8631.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8631.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="002" x="12104.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="12104.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal to GKSeeBall" source="DefendOnGoalLine.GKInGoal.from_GKInOffGoal" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9117.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9119.4" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="9119.4" y="1568.0" curvePoint="false"/>
- <arcpath id="003" x="3251.0" y="1568.0" curvePoint="false"/>
+ <arcpath id="000" x="8631.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8633.4" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="8633.4" y="1560.0" curvePoint="false"/>
+ <arcpath id="003" x="3251.0" y="1560.0" curvePoint="false"/>
  <arcpath id="004" x="3251.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal to GKInPosition" source="DefendOnGoalLine.GKInGoal.from_GKInOffGoal" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9117.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9105.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8631.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8619.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="1733.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="1729.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal to GKInGoal" source="DefendOnGoalLine.GKInGoal.from_GKInOffGoal" target="GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9117.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9109.8" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="9109.8" y="1560.0" curvePoint="false"/>
- <arcpath id="003" x="2689.0" y="1560.0" curvePoint="false"/>
+ <arcpath id="000" x="8631.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8623.8" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="8623.8" y="1552.0" curvePoint="false"/>
+ <arcpath id="003" x="2689.0" y="1552.0" curvePoint="false"/>
  <arcpath id="004" x="2689.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="2683.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal to NOT_GKInOffGoal" source="DefendOnGoalLine.GKInGoal.from_GKInOffGoal" target="NOT_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9117.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="9129.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8631.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8643.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="4362.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="4362.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.BallStopped" source="action.DefendOnGoalLine" target="DefendOnGoalLine.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12590.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12582.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="8493.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="8493.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12104.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12096.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="8007.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="8007.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to DefendOnGoalLine.BallStopped" source="GKSeeBall" target="DefendOnGoalLine.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3239.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="8490.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="8493.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8004.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8007.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPosition to DefendOnGoalLine.BallStopped" source="GKInPosition" target="DefendOnGoalLine.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1729.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1725.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="8484.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="8493.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="7998.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8007.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to DefendOnGoalLine.BallStopped" source="NOT_BallStopped" target="DefendOnGoalLine.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3618.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3618.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="8502.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="8493.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="8016.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="8007.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.BallStopped to action.DefendOnGoalLine" source="DefendOnGoalLine.BallStopped" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8493.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8493.0" y="1482.0" curvePoint="false"/>
- <arcpath id="002" x="12582.0" y="1426.0" curvePoint="false"/>
- <arcpath id="003" x="12590.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="8007.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8007.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="002" x="12096.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="12104.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.BallStopped to GKSeeBall" source="DefendOnGoalLine.BallStopped" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8493.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8490.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8007.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8004.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="3239.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.BallStopped to GKInPosition" source="DefendOnGoalLine.BallStopped" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8493.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8484.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8007.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="7998.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="1725.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="1729.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.BallStopped to BallStopped" source="DefendOnGoalLine.BallStopped" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="8493.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="8496.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="8007.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="8010.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="3493.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="3493.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.Go2HomePosition to Go2HomePosition.GKInPosition" source="action.Go2HomePosition" target="Go2HomePosition.GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11810.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="11804.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="6219.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="6219.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="11324.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="11318.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="5733.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="5733.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKInPosition to Go2HomePosition.GKInPosition" source="NOT_GKInPosition" target="Go2HomePosition.GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1861.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1861.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="7741.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="7741.0" y="1482.0" curvePoint="false"/>
- <arcpath id="004" x="8201.0" y="1426.0" curvePoint="false"/>
- <arcpath id="005" x="8201.0" y="1372.0" curvePoint="false"/>
- <arcpath id="006" x="8201.0" y="1316.0" curvePoint="false"/>
- <arcpath id="007" x="8201.0" y="1262.0" curvePoint="false"/>
- <arcpath id="008" x="7521.0" y="1206.0" curvePoint="false"/>
- <arcpath id="009" x="7521.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="6222.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="6219.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="002" x="6655.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="6655.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="004" x="6655.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="005" x="6655.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="006" x="6655.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="007" x="6655.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="008" x="5795.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="009" x="5795.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="010" x="5730.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="011" x="5733.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="Go2HomePosition.GKInPosition to action.Go2HomePosition" source="Go2HomePosition.GKInPosition" target="action.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6219.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="6219.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="11804.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="11810.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="5733.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="5733.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="11318.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="11324.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="Go2HomePosition.GKInPosition to GKInPosition" source="Go2HomePosition.GKInPosition" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6219.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="6216.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="6671.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="6671.0" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="7141.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="7141.0" y="1316.0" curvePoint="false"/>
- <arcpath id="006" x="7141.0" y="1372.0" curvePoint="false"/>
- <arcpath id="007" x="7141.0" y="1426.0" curvePoint="false"/>
- <arcpath id="008" x="7141.0" y="1482.0" curvePoint="false"/>
- <arcpath id="009" x="7141.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="5733.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="5736.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="5835.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="5835.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="6695.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="6695.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="006" x="6695.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="007" x="6695.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="008" x="6695.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="009" x="6695.0" y="1536.0" curvePoint="false"/>
  <arcpath id="010" x="1717.0" y="1592.0" curvePoint="false"/>
  <arcpath id="011" x="1729.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="action.GoTowardsTheBall to GoTowardsTheBall.GKClose2Ball" source="action.GoTowardsTheBall" target="GoTowardsTheBall.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12170.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="12167.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="7959.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="7959.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="11679.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="11676.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="7473.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="7473.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to GoTowardsTheBall.GKClose2Ball" source="GKSeeBall" target="GoTowardsTheBall.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3243.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3247.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="3247.0" y="1556.0" curvePoint="false"/>
- <arcpath id="003" x="9089.0" y="1556.0" curvePoint="false"/>
- <arcpath id="004" x="9089.0" y="1536.0" curvePoint="false"/>
- <arcpath id="005" x="9089.0" y="1482.0" curvePoint="false"/>
- <arcpath id="006" x="8374.333333333334" y="1426.0" curvePoint="false"/>
- <arcpath id="007" x="8374.333333333334" y="1372.0" curvePoint="false"/>
- <arcpath id="008" x="8287.666666666666" y="1316.0" curvePoint="false"/>
- <arcpath id="009" x="8287.666666666666" y="1262.0" curvePoint="false"/>
- <arcpath id="010" x="8201.0" y="1206.0" curvePoint="false"/>
- <arcpath id="011" x="8201.0" y="1152.0" curvePoint="false"/>
- <arcpath id="012" x="8114.333333333334" y="1096.0" curvePoint="false"/>
- <arcpath id="013" x="8114.333333333334" y="1042.0" curvePoint="false"/>
- <arcpath id="014" x="8027.666666666666" y="986.0" curvePoint="false"/>
- <arcpath id="015" x="8027.666666666666" y="932.0" curvePoint="false"/>
- <arcpath id="016" x="7965.0" y="876.0" curvePoint="false"/>
- <arcpath id="017" x="7959.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="3247.0" y="1548.0" curvePoint="false"/>
+ <arcpath id="003" x="8603.0" y="1548.0" curvePoint="false"/>
+ <arcpath id="004" x="8603.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="8603.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="006" x="7835.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="007" x="7835.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="008" x="7835.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="009" x="7835.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="010" x="7115.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="011" x="7115.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="012" x="7675.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="7675.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="014" x="7675.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="7675.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="7479.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="7473.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to GoTowardsTheBall.GKClose2Ball" source="NOT_GKClose2Ball" target="GoTowardsTheBall.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3051.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3045.0" y="1592.0" curvePoint="false"/>
  <arcpath id="002" x="3045.0" y="1540.0" curvePoint="false"/>
- <arcpath id="003" x="8197.0" y="1540.0" curvePoint="false"/>
- <arcpath id="004" x="8197.0" y="1536.0" curvePoint="false"/>
- <arcpath id="005" x="8197.0" y="1482.0" curvePoint="false"/>
- <arcpath id="006" x="8041.0" y="1426.0" curvePoint="false"/>
- <arcpath id="007" x="8041.0" y="1372.0" curvePoint="false"/>
- <arcpath id="008" x="8021.0" y="1316.0" curvePoint="false"/>
- <arcpath id="009" x="8021.0" y="1262.0" curvePoint="false"/>
- <arcpath id="010" x="8001.0" y="1206.0" curvePoint="false"/>
- <arcpath id="011" x="8001.0" y="1152.0" curvePoint="false"/>
- <arcpath id="012" x="7981.0" y="1096.0" curvePoint="false"/>
- <arcpath id="013" x="7981.0" y="1042.0" curvePoint="false"/>
- <arcpath id="014" x="7961.0" y="986.0" curvePoint="false"/>
- <arcpath id="015" x="7961.0" y="932.0" curvePoint="false"/>
- <arcpath id="016" x="7953.0" y="876.0" curvePoint="false"/>
- <arcpath id="017" x="7959.0" y="845.0" curvePoint="false"/>
+ <arcpath id="003" x="7711.0" y="1540.0" curvePoint="false"/>
+ <arcpath id="004" x="7711.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="7711.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="006" x="7535.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="007" x="7535.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="008" x="7535.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="009" x="7535.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="010" x="6915.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="011" x="6915.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="012" x="6755.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="6755.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="014" x="6615.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="6615.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="7467.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="7473.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GoTowardsTheBall.GKClose2Ball to action.GoTowardsTheBall" source="GoTowardsTheBall.GKClose2Ball" target="action.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7959.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="7959.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="12167.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="12170.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="7473.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="7473.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="11676.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="11679.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="GoTowardsTheBall.GKClose2Ball to GKSeeBall" source="GoTowardsTheBall.GKClose2Ball" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7959.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="7965.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="8027.666666666666" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="8027.666666666666" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="8114.333333333334" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="8114.333333333334" y="1096.0" curvePoint="false"/>
- <arcpath id="006" x="8201.0" y="1152.0" curvePoint="false"/>
- <arcpath id="007" x="8201.0" y="1206.0" curvePoint="false"/>
- <arcpath id="008" x="8287.666666666666" y="1262.0" curvePoint="false"/>
- <arcpath id="009" x="8287.666666666666" y="1316.0" curvePoint="false"/>
- <arcpath id="010" x="8374.333333333334" y="1372.0" curvePoint="false"/>
- <arcpath id="011" x="8374.333333333334" y="1426.0" curvePoint="false"/>
- <arcpath id="012" x="9089.0" y="1482.0" curvePoint="false"/>
- <arcpath id="013" x="9089.0" y="1536.0" curvePoint="false"/>
- <arcpath id="014" x="9089.0" y="1556.0" curvePoint="false"/>
- <arcpath id="015" x="3247.0" y="1556.0" curvePoint="false"/>
+ <arcpath id="000" x="7473.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="7479.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="7675.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="7675.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="7675.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="7675.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="006" x="7115.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="007" x="7115.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="008" x="7835.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="009" x="7835.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="010" x="7835.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="011" x="7835.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="012" x="8603.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="013" x="8603.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="014" x="8603.0" y="1548.0" curvePoint="false"/>
+ <arcpath id="015" x="3247.0" y="1548.0" curvePoint="false"/>
  <arcpath id="016" x="3247.0" y="1592.0" curvePoint="false"/>
  <arcpath id="017" x="3243.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="GoTowardsTheBall.GKClose2Ball to GKClose2Ball" source="GoTowardsTheBall.GKClose2Ball" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="7959.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="7959.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="8001.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="8001.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="8061.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="8061.0" y="1096.0" curvePoint="false"/>
- <arcpath id="006" x="8121.0" y="1152.0" curvePoint="false"/>
- <arcpath id="007" x="8121.0" y="1206.0" curvePoint="false"/>
- <arcpath id="008" x="8181.0" y="1262.0" curvePoint="false"/>
- <arcpath id="009" x="8181.0" y="1316.0" curvePoint="false"/>
- <arcpath id="010" x="8241.0" y="1372.0" curvePoint="false"/>
- <arcpath id="011" x="8241.0" y="1426.0" curvePoint="false"/>
- <arcpath id="012" x="8465.0" y="1482.0" curvePoint="false"/>
- <arcpath id="013" x="8465.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="7473.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="7473.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="7595.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="7595.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="7595.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="7595.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="006" x="7035.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="007" x="7035.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="008" x="7715.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="009" x="7715.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="010" x="7715.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="011" x="7715.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="012" x="7979.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="013" x="7979.0" y="1536.0" curvePoint="false"/>
  <arcpath id="014" x="2913.0" y="1592.0" curvePoint="false"/>
  <arcpath id="015" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInPenaltyArea" source="BallInterception.begin" target="BallInterception.when.BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13850.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="13853.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="14252.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="14252.0" y="216.0" curvePoint="false"/>
- <arcpath id="004" x="12217.0" y="272.0" curvePoint="false"/>
- <arcpath id="005" x="12217.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="13364.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="13361.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="11666.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="11666.0" y="216.0" curvePoint="false"/>
+ <arcpath id="004" x="11731.0" y="272.0" curvePoint="false"/>
+ <arcpath id="005" x="11731.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to BallInterception.when.BallInPenaltyArea" source="BallInPenaltyArea" target="BallInterception.when.BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4515.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4521.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="13672.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="13672.0" y="1482.0" curvePoint="false"/>
- <arcpath id="004" x="13672.0" y="1426.0" curvePoint="false"/>
- <arcpath id="005" x="13672.0" y="1372.0" curvePoint="false"/>
- <arcpath id="006" x="13892.0" y="1316.0" curvePoint="false"/>
- <arcpath id="007" x="13892.0" y="1262.0" curvePoint="false"/>
- <arcpath id="008" x="14212.0" y="1206.0" curvePoint="false"/>
- <arcpath id="009" x="14212.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="14212.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="14212.0" y="1042.0" curvePoint="false"/>
- <arcpath id="012" x="14212.0" y="986.0" curvePoint="false"/>
- <arcpath id="013" x="14212.0" y="932.0" curvePoint="false"/>
- <arcpath id="014" x="13868.666666666666" y="876.0" curvePoint="false"/>
- <arcpath id="015" x="13868.666666666666" y="822.0" curvePoint="false"/>
- <arcpath id="016" x="13525.333333333334" y="766.0" curvePoint="false"/>
- <arcpath id="017" x="13525.333333333334" y="712.0" curvePoint="false"/>
- <arcpath id="018" x="13182.0" y="656.0" curvePoint="false"/>
- <arcpath id="019" x="13182.0" y="602.0" curvePoint="false"/>
- <arcpath id="020" x="12918.0" y="546.0" curvePoint="false"/>
- <arcpath id="021" x="12918.0" y="492.0" curvePoint="false"/>
- <arcpath id="022" x="12495.333333333332" y="436.0" curvePoint="false"/>
- <arcpath id="023" x="12495.333333333332" y="382.0" curvePoint="false"/>
- <arcpath id="024" x="12220.0" y="326.0" curvePoint="false"/>
- <arcpath id="025" x="12217.0" y="295.0" curvePoint="false"/>
+ <arcpath id="002" x="13186.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="13186.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="004" x="13186.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="005" x="13186.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="006" x="13406.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="007" x="13406.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="008" x="13726.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="009" x="13726.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="010" x="13726.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="011" x="13726.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="012" x="13726.0" y="986.0" curvePoint="false"/>
+ <arcpath id="013" x="13726.0" y="932.0" curvePoint="false"/>
+ <arcpath id="014" x="13726.0" y="876.0" curvePoint="false"/>
+ <arcpath id="015" x="13726.0" y="822.0" curvePoint="false"/>
+ <arcpath id="016" x="13726.0" y="766.0" curvePoint="false"/>
+ <arcpath id="017" x="13726.0" y="712.0" curvePoint="false"/>
+ <arcpath id="018" x="13726.0" y="656.0" curvePoint="false"/>
+ <arcpath id="019" x="13726.0" y="602.0" curvePoint="false"/>
+ <arcpath id="020" x="13586.0" y="546.0" curvePoint="false"/>
+ <arcpath id="021" x="13586.0" y="492.0" curvePoint="false"/>
+ <arcpath id="022" x="13486.0" y="436.0" curvePoint="false"/>
+ <arcpath id="023" x="13486.0" y="382.0" curvePoint="false"/>
+ <arcpath id="024" x="11734.0" y="326.0" curvePoint="false"/>
+ <arcpath id="025" x="11731.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInPenaltyArea to BallInterception.when.BallInPenaltyArea.held" source="BallInterception.when.BallInPenaltyArea" target="BallInterception.when.BallInPenaltyArea.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12217.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="12214.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="12058.666666666666" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="12058.666666666666" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="11910.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="11910.0" y="515.0" curvePoint="false"/>
+ <arcpath id="000" x="11731.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="11728.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="11406.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="11406.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="11424.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="11424.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInPenaltyArea to BallInPenaltyArea" source="BallInterception.when.BallInPenaltyArea" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12217.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="12220.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="12495.333333333332" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="12495.333333333332" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="12918.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="12918.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="13182.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="13182.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="13525.333333333334" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="13525.333333333334" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="13868.666666666666" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="13868.666666666666" y="876.0" curvePoint="false"/>
- <arcpath id="012" x="14212.0" y="932.0" curvePoint="false"/>
- <arcpath id="013" x="14212.0" y="986.0" curvePoint="false"/>
- <arcpath id="014" x="14212.0" y="1042.0" curvePoint="false"/>
- <arcpath id="015" x="14212.0" y="1096.0" curvePoint="false"/>
- <arcpath id="016" x="14212.0" y="1152.0" curvePoint="false"/>
- <arcpath id="017" x="14212.0" y="1206.0" curvePoint="false"/>
- <arcpath id="018" x="13892.0" y="1262.0" curvePoint="false"/>
- <arcpath id="019" x="13892.0" y="1316.0" curvePoint="false"/>
- <arcpath id="020" x="13672.0" y="1372.0" curvePoint="false"/>
- <arcpath id="021" x="13672.0" y="1426.0" curvePoint="false"/>
- <arcpath id="022" x="13672.0" y="1482.0" curvePoint="false"/>
- <arcpath id="023" x="13672.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="11731.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="11734.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="13486.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="13486.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="13586.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="13586.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="13726.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="13726.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="13726.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="13726.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="13726.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="13726.0" y="876.0" curvePoint="false"/>
+ <arcpath id="012" x="13726.0" y="932.0" curvePoint="false"/>
+ <arcpath id="013" x="13726.0" y="986.0" curvePoint="false"/>
+ <arcpath id="014" x="13726.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="015" x="13726.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="016" x="13726.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="017" x="13726.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="018" x="13406.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="019" x="13406.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="020" x="13186.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="021" x="13186.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="022" x="13186.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="023" x="13186.0" y="1536.0" curvePoint="false"/>
  <arcpath id="024" x="4521.0" y="1592.0" curvePoint="false"/>
  <arcpath id="025" x="4515.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInPenaltyArea.held to BallInterception.LeaveOrStay.T0" source="BallInterception.when.BallInPenaltyArea.held" target="BallInterception.LeaveOrStay.T0"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11910.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="11904.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="9990.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="9990.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="11424.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="11418.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="9504.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="9504.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.LeaveOrStay.T0 to BallInterception.LeaveOrStay.T0.taken" source="BallInterception.LeaveOrStay.T0" target="BallInterception.LeaveOrStay.T0.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9990.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="9990.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="9990.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="9990.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="9504.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="9504.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="9504.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="9504.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.LeaveOrStay.T0.taken to BallInterception.call.LeaveGoal" source="BallInterception.LeaveOrStay.T0.taken" target="BallInterception.call.LeaveGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9990.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="9990.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="9990.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="9990.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="9504.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="9504.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="9504.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="9504.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.call.LeaveGoal to task.LeaveGoal" source="BallInterception.call.LeaveGoal" target="task.LeaveGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9990.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="9987.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="9910.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="9910.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="9504.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="9501.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="9424.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="9424.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.call.LeaveGoal to LeaveGoal.begin" source="BallInterception.call.LeaveGoal" target="LeaveGoal.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9990.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="9993.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="10970.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="10970.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="9504.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="9507.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="10484.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="10484.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.begin to LeaveGoal.when.NOT_GKClose2Ball" source="LeaveGoal.begin" target="LeaveGoal.when.NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10970.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="10970.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="11287.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="11287.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="10484.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="10484.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="10801.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="10801.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to LeaveGoal.when.NOT_GKClose2Ball" source="NOT_GKClose2Ball" target="LeaveGoal.when.NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3051.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3057.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="11944.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="11944.0" y="1482.0" curvePoint="false"/>
- <arcpath id="004" x="11572.0" y="1426.0" curvePoint="false"/>
- <arcpath id="005" x="11572.0" y="1372.0" curvePoint="false"/>
- <arcpath id="006" x="11432.0" y="1316.0" curvePoint="false"/>
- <arcpath id="007" x="11432.0" y="1262.0" curvePoint="false"/>
- <arcpath id="008" x="11292.0" y="1206.0" curvePoint="false"/>
- <arcpath id="009" x="11292.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="11284.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="11287.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="002" x="3057.0" y="1572.0" curvePoint="false"/>
+ <arcpath id="003" x="11486.0" y="1572.0" curvePoint="false"/>
+ <arcpath id="004" x="11486.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="11486.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="006" x="11479.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="007" x="11479.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="008" x="11146.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="009" x="11146.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="010" x="10346.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="011" x="10346.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="012" x="10798.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="10801.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball to LeaveGoal.when.NOT_GKClose2Ball.held" source="LeaveGoal.when.NOT_GKClose2Ball" target="LeaveGoal.when.NOT_GKClose2Ball.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11287.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="11290.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="11330.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="11330.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="000" x="10801.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="10804.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="10844.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="10844.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball to NOT_GKClose2Ball" source="LeaveGoal.when.NOT_GKClose2Ball" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11287.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="11284.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="11292.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="11292.0" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="11432.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="11432.0" y="1316.0" curvePoint="false"/>
- <arcpath id="006" x="11572.0" y="1372.0" curvePoint="false"/>
- <arcpath id="007" x="11572.0" y="1426.0" curvePoint="false"/>
- <arcpath id="008" x="11944.0" y="1482.0" curvePoint="false"/>
- <arcpath id="009" x="11944.0" y="1536.0" curvePoint="false"/>
- <arcpath id="010" x="3057.0" y="1592.0" curvePoint="false"/>
- <arcpath id="011" x="3051.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="10801.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="10798.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="10346.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="10346.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="11146.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="11146.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="006" x="11479.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="007" x="11479.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="008" x="11486.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="009" x="11486.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="010" x="11486.0" y="1572.0" curvePoint="false"/>
+ <arcpath id="011" x="3057.0" y="1572.0" curvePoint="false"/>
+ <arcpath id="012" x="3057.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="013" x="3051.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball.held to LeaveGoal.start.CloseTheShotAngle" source="LeaveGoal.when.NOT_GKClose2Ball.held" target="LeaveGoal.start.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11330.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="11330.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="11730.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="11730.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="10844.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="10844.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="002" x="11244.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="11244.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CloseTheShotAngle to action.CloseTheShotAngle" source="LeaveGoal.start.CloseTheShotAngle" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11730.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="11733.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="12070.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="12070.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="11244.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="11247.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="11584.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="11584.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CloseTheShotAngle to LeaveGoal.CloseTheShotAngle.running" source="LeaveGoal.start.CloseTheShotAngle" target="LeaveGoal.CloseTheShotAngle.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11730.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="11727.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="11690.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="11690.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="11244.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="11241.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="11204.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="11204.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="action.CloseTheShotAngle to LeaveGoal.stop.CloseTheShotAngle" source="action.CloseTheShotAngle" target="LeaveGoal.stop.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12070.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12076.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="11693.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="11690.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="11584.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="11590.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="11207.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="11204.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.CloseTheShotAngle.running to LeaveGoal.stop.CloseTheShotAngle" source="LeaveGoal.CloseTheShotAngle.running" target="LeaveGoal.stop.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11690.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="11690.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="11687.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="11690.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="11204.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="11204.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="11201.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="11204.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to LeaveGoal.stop.CloseTheShotAngle" source="GKClose2Ball" target="LeaveGoal.stop.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
- <arcpath id="001" x="2925.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="11687.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="11690.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="2919.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="002" x="11201.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="11204.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CloseTheShotAngle to LeaveGoal.loop" source="LeaveGoal.stop.CloseTheShotAngle" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11690.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="11693.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="10812.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="10812.0" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="11037.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="11037.0" y="1756.0" curvePoint="false"/>
- <arcpath id="006" x="11262.0" y="1812.0" curvePoint="false"/>
- <arcpath id="007" x="11262.0" y="1866.0" curvePoint="false"/>
- <arcpath id="008" x="11487.0" y="1922.0" curvePoint="false"/>
- <arcpath id="009" x="11487.0" y="1976.0" curvePoint="false"/>
- <arcpath id="010" x="11721.0" y="2032.0" curvePoint="false"/>
- <arcpath id="011" x="11730.0" y="2055.0" curvePoint="false"/>
+ <arcpath id="000" x="11204.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="11207.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="10546.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="10546.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="11756.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="11756.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="006" x="12026.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="007" x="12026.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="008" x="11506.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="009" x="11506.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="010" x="11253.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="011" x="11244.0" y="2055.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CloseTheShotAngle to GKClose2Ball" source="LeaveGoal.stop.CloseTheShotAngle" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11690.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="11687.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="2925.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="000" x="11204.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="11201.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="2919.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.begin to LeaveGoal.when.GKClose2Ball" source="LeaveGoal.begin" target="LeaveGoal.when.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10970.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="10964.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="11050.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="11050.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="10484.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="10478.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="10564.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="10564.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to LeaveGoal.when.GKClose2Ball" source="GKClose2Ball" target="LeaveGoal.when.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
- <arcpath id="001" x="2919.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="10248.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="10248.0" y="1482.0" curvePoint="false"/>
- <arcpath id="004" x="10432.0" y="1426.0" curvePoint="false"/>
- <arcpath id="005" x="10432.0" y="1372.0" curvePoint="false"/>
- <arcpath id="006" x="10632.0" y="1316.0" curvePoint="false"/>
- <arcpath id="007" x="10632.0" y="1262.0" curvePoint="false"/>
- <arcpath id="008" x="10832.0" y="1206.0" curvePoint="false"/>
- <arcpath id="009" x="10832.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="11053.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="11050.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="2925.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="002" x="2925.0" y="1576.0" curvePoint="false"/>
+ <arcpath id="003" x="11626.0" y="1576.0" curvePoint="false"/>
+ <arcpath id="004" x="11626.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="11626.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="006" x="11526.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="007" x="11526.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="008" x="11526.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="009" x="11526.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="010" x="11126.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="011" x="11126.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="012" x="10567.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="10564.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball to LeaveGoal.when.GKClose2Ball.held" source="LeaveGoal.when.GKClose2Ball" target="LeaveGoal.when.GKClose2Ball.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11050.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="11047.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="10050.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="10050.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="000" x="10564.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="10561.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="9564.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="9564.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball to GKClose2Ball" source="LeaveGoal.when.GKClose2Ball" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11050.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="11053.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="10832.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="10832.0" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="10632.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="10632.0" y="1316.0" curvePoint="false"/>
- <arcpath id="006" x="10432.0" y="1372.0" curvePoint="false"/>
- <arcpath id="007" x="10432.0" y="1426.0" curvePoint="false"/>
- <arcpath id="008" x="10248.0" y="1482.0" curvePoint="false"/>
- <arcpath id="009" x="10248.0" y="1536.0" curvePoint="false"/>
- <arcpath id="010" x="2919.0" y="1592.0" curvePoint="false"/>
- <arcpath id="011" x="2919.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="10564.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="10567.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="11126.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="11126.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="11526.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="11526.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="006" x="11526.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="007" x="11526.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="008" x="11626.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="009" x="11626.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="010" x="11626.0" y="1576.0" curvePoint="false"/>
+ <arcpath id="011" x="2925.0" y="1576.0" curvePoint="false"/>
+ <arcpath id="012" x="2925.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="013" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball.held to LeaveGoal.KickOrCatch.T1" source="LeaveGoal.when.GKClose2Ball.held" target="LeaveGoal.KickOrCatch.T1"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10050.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="10047.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="10050.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="10050.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="9564.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="9561.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="002" x="9564.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="9564.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T1 to LeaveGoal.KickOrCatch.T1.taken" source="LeaveGoal.KickOrCatch.T1" target="LeaveGoal.KickOrCatch.T1.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10050.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="10050.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="10050.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="10050.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="9564.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="9564.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="9564.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="9564.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T1.taken to LeaveGoal.start.KickBall" source="LeaveGoal.KickOrCatch.T1.taken" target="LeaveGoal.start.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10050.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="10050.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="10050.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="10050.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="9564.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="9564.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="9564.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="9564.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.KickBall to action.KickBall" source="LeaveGoal.start.KickBall" target="action.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10050.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="10047.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="10457.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="10457.0" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="12097.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="12097.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="9564.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="9567.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="10326.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="10326.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="11621.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="11621.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.KickBall to LeaveGoal.KickBall.running" source="LeaveGoal.start.KickBall" target="LeaveGoal.KickBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10050.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="10053.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="10467.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="10467.0" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="11630.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="11630.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="9564.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="9561.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="9546.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="9546.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="11144.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="11144.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="action.KickBall to LeaveGoal.stop.KickBall" source="action.KickBall" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12097.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="12100.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="11832.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="11826.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11621.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11624.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="11346.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="11340.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickBall.running to LeaveGoal.stop.KickBall" source="LeaveGoal.KickBall.running" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11630.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="11630.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="11826.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="11826.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11144.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11144.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="11340.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="11340.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to LeaveGoal.stop.KickBall" source="NOT_GKClose2Ball" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3051.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3042.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3042.0" y="1650.0" curvePoint="false"/>
- <arcpath id="003" x="1719.0" y="1650.0" curvePoint="false"/>
- <arcpath id="004" x="1719.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="1719.0" y="1756.0" curvePoint="false"/>
- <arcpath id="006" x="11820.0" y="1812.0" curvePoint="false"/>
- <arcpath id="007" x="11826.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="1825.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="1825.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="004" x="11334.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="005" x="11340.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.KickBall to LeaveGoal.loop" source="LeaveGoal.stop.KickBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11826.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="11826.0" y="1866.0" curvePoint="false"/>
- <arcpath id="002" x="11790.0" y="1922.0" curvePoint="false"/>
- <arcpath id="003" x="11790.0" y="1976.0" curvePoint="false"/>
- <arcpath id="004" x="11727.0" y="2032.0" curvePoint="false"/>
- <arcpath id="005" x="11730.0" y="2055.0" curvePoint="false"/>
+ <arcpath id="000" x="11340.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11340.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="11206.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="003" x="11206.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="004" x="11235.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="005" x="11244.0" y="2055.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.KickBall to NOT_GKClose2Ball" source="LeaveGoal.stop.KickBall" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11826.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="11820.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="1719.0" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="1719.0" y="1702.0" curvePoint="false"/>
- <arcpath id="004" x="1719.0" y="1650.0" curvePoint="false"/>
- <arcpath id="005" x="3042.0" y="1650.0" curvePoint="false"/>
- <arcpath id="006" x="3042.0" y="1646.0" curvePoint="false"/>
- <arcpath id="007" x="3051.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="11340.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11334.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="1825.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="003" x="1825.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="004" x="3042.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="005" x="3051.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball.held to LeaveGoal.KickOrCatch.T2" source="LeaveGoal.when.GKClose2Ball.held" target="LeaveGoal.KickOrCatch.T2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="10050.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="10053.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="11070.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="11070.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="9564.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="9567.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="002" x="10584.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="10584.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T2 to LeaveGoal.KickOrCatch.T2.taken" source="LeaveGoal.KickOrCatch.T2" target="LeaveGoal.KickOrCatch.T2.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11070.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="11070.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="11070.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="11070.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="10584.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="10584.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="10584.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="10584.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T2.taken to LeaveGoal.start.CatchBall" source="LeaveGoal.KickOrCatch.T2.taken" target="LeaveGoal.start.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11070.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="11070.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="11070.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="11070.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="10584.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="10584.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="10584.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="10584.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CatchBall to action.CatchBall" source="LeaveGoal.start.CatchBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11070.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="11073.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="12208.666666666666" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="12208.666666666666" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="12253.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="12250.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="10584.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="10587.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="10866.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="10866.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="11787.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="11784.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CatchBall to LeaveGoal.CatchBall.running" source="LeaveGoal.start.CatchBall" target="LeaveGoal.CatchBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11070.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="11067.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="11664.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="11664.0" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="11860.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="11860.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="10584.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="10581.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="10166.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="10166.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="11374.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="11374.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to LeaveGoal.stop.CatchBall" source="action.CatchBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12250.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="12244.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="11613.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="11610.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11784.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11778.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="11127.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="11124.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11860.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="11857.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="11607.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="11610.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11374.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11371.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="11121.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="11124.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1823.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="1829.0" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="11607.0" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="11610.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="11121.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="11124.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11610.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="11613.0" y="1866.0" curvePoint="false"/>
- <arcpath id="002" x="11803.42857142857" y="1922.0" curvePoint="false"/>
- <arcpath id="003" x="11803.42857142857" y="1976.0" curvePoint="false"/>
- <arcpath id="004" x="11733.0" y="2032.0" curvePoint="false"/>
- <arcpath id="005" x="11730.0" y="2055.0" curvePoint="false"/>
+ <arcpath id="000" x="11124.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11127.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="11246.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="003" x="11246.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="004" x="11241.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="005" x="11244.0" y="2055.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11610.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="11607.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="000" x="11124.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11121.0" y="1866.0" curvePoint="false"/>
  <arcpath id="002" x="1829.0" y="1922.0" curvePoint="false"/>
  <arcpath id="003" x="1823.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to LeaveGoal.stop.CatchBall_2" source="action.CatchBall" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12250.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="12256.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="12306.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="12300.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11784.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11790.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="11820.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="11814.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall_2" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11860.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="11863.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="12300.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="12300.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11374.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11377.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="11814.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="11814.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3051.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="3048.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3048.0" y="1654.0" curvePoint="false"/>
- <arcpath id="003" x="1729.0" y="1654.0" curvePoint="false"/>
- <arcpath id="004" x="1729.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="1729.0" y="1756.0" curvePoint="false"/>
- <arcpath id="006" x="12294.0" y="1812.0" curvePoint="false"/>
- <arcpath id="007" x="12300.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="2125.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="2125.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="004" x="11808.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="005" x="11814.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12300.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="12300.0" y="1866.0" curvePoint="false"/>
- <arcpath id="002" x="11897.0" y="1922.0" curvePoint="false"/>
- <arcpath id="003" x="11897.0" y="1976.0" curvePoint="false"/>
- <arcpath id="004" x="11739.0" y="2032.0" curvePoint="false"/>
- <arcpath id="005" x="11730.0" y="2055.0" curvePoint="false"/>
+ <arcpath id="000" x="11814.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11814.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="11286.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="003" x="11286.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="004" x="11247.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="005" x="11244.0" y="2055.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12300.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="12294.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="1729.0" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="1729.0" y="1702.0" curvePoint="false"/>
- <arcpath id="004" x="1729.0" y="1654.0" curvePoint="false"/>
- <arcpath id="005" x="3048.0" y="1654.0" curvePoint="false"/>
- <arcpath id="006" x="3048.0" y="1646.0" curvePoint="false"/>
- <arcpath id="007" x="3051.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="11814.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11808.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="2125.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="003" x="2125.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="004" x="3048.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="005" x="3051.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11730.0" y="2055.0" curvePoint="false"/>
- <arcpath id="001" x="11727.0" y="2086.0" curvePoint="false"/>
- <arcpath id="002" x="11613.0" y="2142.0" curvePoint="false"/>
- <arcpath id="003" x="11610.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="000" x="11244.0" y="2055.0" curvePoint="false"/>
+ <arcpath id="001" x="11241.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="11127.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="003" x="11124.0" y="2165.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1823.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1820.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="1457.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="1457.0" y="2086.0" curvePoint="false"/>
- <arcpath id="004" x="11607.0" y="2142.0" curvePoint="false"/>
- <arcpath id="005" x="11610.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="001" x="1826.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="1845.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="1845.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="004" x="11121.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="005" x="11124.0" y="2165.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.exit to LeaveGoal.end" source="LeaveGoal.loop.exit" target="LeaveGoal.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11610.0" y="2165.0" curvePoint="false"/>
- <arcpath id="001" x="11610.0" y="2196.0" curvePoint="false"/>
- <arcpath id="002" x="11610.0" y="2252.0" curvePoint="false"/>
- <arcpath id="003" x="11610.0" y="2275.0" curvePoint="false"/>
+ <arcpath id="000" x="11124.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="001" x="11124.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="002" x="11124.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="003" x="11124.0" y="2275.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.exit to GKHasBall" source="LeaveGoal.loop.exit" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11610.0" y="2165.0" curvePoint="false"/>
- <arcpath id="001" x="11607.0" y="2142.0" curvePoint="false"/>
- <arcpath id="002" x="1457.0" y="2086.0" curvePoint="false"/>
- <arcpath id="003" x="1457.0" y="2032.0" curvePoint="false"/>
- <arcpath id="004" x="1820.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="000" x="11124.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="001" x="11121.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="002" x="1845.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="003" x="1845.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="004" x="1826.0" y="1976.0" curvePoint="false"/>
  <arcpath id="005" x="1823.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.again" source="LeaveGoal.loop" target="LeaveGoal.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11730.0" y="2055.0" curvePoint="false"/>
- <arcpath id="001" x="11733.0" y="2086.0" curvePoint="false"/>
- <arcpath id="002" x="12310.0" y="2142.0" curvePoint="false"/>
- <arcpath id="003" x="12310.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="000" x="11244.0" y="2055.0" curvePoint="false"/>
+ <arcpath id="001" x="11247.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="11824.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="003" x="11824.0" y="2165.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to LeaveGoal.loop.again" source="NOT_GKHasBall" target="LeaveGoal.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1937.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="2789.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="2789.0" y="2086.0" curvePoint="false"/>
- <arcpath id="004" x="12304.0" y="2142.0" curvePoint="false"/>
- <arcpath id="005" x="12310.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="001" x="1931.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="2665.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="2665.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="004" x="11818.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="005" x="11824.0" y="2165.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.again to LeaveGoal.begin" source="LeaveGoal.loop.again" target="LeaveGoal.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12310.0" y="2165.0" curvePoint="false"/>
- <arcpath id="001" x="12316.0" y="2142.0" curvePoint="false"/>
- <arcpath id="002" x="14590.0" y="2086.0" curvePoint="false"/>
- <arcpath id="003" x="14590.0" y="2032.0" curvePoint="false"/>
- <arcpath id="004" x="14590.0" y="1976.0" curvePoint="false"/>
- <arcpath id="005" x="14590.0" y="1922.0" curvePoint="false"/>
- <arcpath id="006" x="14590.0" y="1866.0" curvePoint="false"/>
- <arcpath id="007" x="14590.0" y="1812.0" curvePoint="false"/>
- <arcpath id="008" x="14590.0" y="1756.0" curvePoint="false"/>
- <arcpath id="009" x="14590.0" y="1702.0" curvePoint="false"/>
- <arcpath id="010" x="14590.0" y="1646.0" curvePoint="false"/>
- <arcpath id="011" x="14590.0" y="1592.0" curvePoint="false"/>
- <arcpath id="012" x="14590.0" y="1536.0" curvePoint="false"/>
- <arcpath id="013" x="14590.0" y="1482.0" curvePoint="false"/>
- <arcpath id="014" x="14590.0" y="1426.0" curvePoint="false"/>
- <arcpath id="015" x="14590.0" y="1372.0" curvePoint="false"/>
- <arcpath id="016" x="14590.0" y="1316.0" curvePoint="false"/>
- <arcpath id="017" x="14590.0" y="1262.0" curvePoint="false"/>
- <arcpath id="018" x="14590.0" y="1206.0" curvePoint="false"/>
- <arcpath id="019" x="14590.0" y="1152.0" curvePoint="false"/>
- <arcpath id="020" x="14590.0" y="1096.0" curvePoint="false"/>
- <arcpath id="021" x="14590.0" y="1042.0" curvePoint="false"/>
- <arcpath id="022" x="10976.0" y="986.0" curvePoint="false"/>
- <arcpath id="023" x="10970.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="11824.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="001" x="11830.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="002" x="14104.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="003" x="14104.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="004" x="14104.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="005" x="14104.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="006" x="14104.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="007" x="14104.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="008" x="14104.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="009" x="14104.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="010" x="14104.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="011" x="14104.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="012" x="14104.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="013" x="14104.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="014" x="14104.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="015" x="14104.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="016" x="14104.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="017" x="14104.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="018" x="14104.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="019" x="14104.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="020" x="14104.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="021" x="14104.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="022" x="10490.0" y="986.0" curvePoint="false"/>
+ <arcpath id="023" x="10484.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.again to NOT_GKHasBall" source="LeaveGoal.loop.again" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12310.0" y="2165.0" curvePoint="false"/>
- <arcpath id="001" x="12304.0" y="2142.0" curvePoint="false"/>
- <arcpath id="002" x="2789.0" y="2086.0" curvePoint="false"/>
- <arcpath id="003" x="2789.0" y="2032.0" curvePoint="false"/>
- <arcpath id="004" x="1937.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="000" x="11824.0" y="2165.0" curvePoint="false"/>
+ <arcpath id="001" x="11818.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="002" x="2665.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="003" x="2665.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="004" x="1931.0" y="1976.0" curvePoint="false"/>
  <arcpath id="005" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.end to LeaveGoal.finish" source="LeaveGoal.end" target="LeaveGoal.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11610.0" y="2275.0" curvePoint="false"/>
- <arcpath id="001" x="11610.0" y="2306.0" curvePoint="false"/>
- <arcpath id="002" x="11607.0" y="2362.0" curvePoint="false"/>
- <arcpath id="003" x="11610.0" y="2385.0" curvePoint="false"/>
+ <arcpath id="000" x="11124.0" y="2275.0" curvePoint="false"/>
+ <arcpath id="001" x="11124.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="002" x="11121.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="003" x="11124.0" y="2385.0" curvePoint="false"/>
 </arc>
 <arc id="task.LeaveGoal to LeaveGoal.finish" source="task.LeaveGoal" target="LeaveGoal.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9910.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="9910.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="9892.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="9892.0" y="1096.0" curvePoint="false"/>
- <arcpath id="004" x="9892.0" y="1152.0" curvePoint="false"/>
- <arcpath id="005" x="9892.0" y="1206.0" curvePoint="false"/>
- <arcpath id="006" x="9892.0" y="1262.0" curvePoint="false"/>
- <arcpath id="007" x="9892.0" y="1316.0" curvePoint="false"/>
- <arcpath id="008" x="9892.0" y="1372.0" curvePoint="false"/>
- <arcpath id="009" x="9892.0" y="1426.0" curvePoint="false"/>
- <arcpath id="010" x="9892.0" y="1482.0" curvePoint="false"/>
- <arcpath id="011" x="9892.0" y="1536.0" curvePoint="false"/>
- <arcpath id="012" x="9892.0" y="1592.0" curvePoint="false"/>
- <arcpath id="013" x="9892.0" y="1646.0" curvePoint="false"/>
- <arcpath id="014" x="11192.0" y="1702.0" curvePoint="false"/>
- <arcpath id="015" x="11192.0" y="1756.0" curvePoint="false"/>
- <arcpath id="016" x="11192.0" y="1812.0" curvePoint="false"/>
- <arcpath id="017" x="11192.0" y="1866.0" curvePoint="false"/>
- <arcpath id="018" x="11632.0" y="1922.0" curvePoint="false"/>
- <arcpath id="019" x="11632.0" y="1976.0" curvePoint="false"/>
- <arcpath id="020" x="11632.0" y="2032.0" curvePoint="false"/>
- <arcpath id="021" x="11632.0" y="2086.0" curvePoint="false"/>
- <arcpath id="022" x="11773.0" y="2142.0" curvePoint="false"/>
- <arcpath id="023" x="11773.0" y="2196.0" curvePoint="false"/>
- <arcpath id="024" x="11731.0" y="2252.0" curvePoint="false"/>
- <arcpath id="025" x="11731.0" y="2306.0" curvePoint="false"/>
- <arcpath id="026" x="11613.0" y="2362.0" curvePoint="false"/>
- <arcpath id="027" x="11610.0" y="2385.0" curvePoint="false"/>
+ <arcpath id="000" x="9424.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="9424.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="9406.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="9406.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="004" x="9406.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="005" x="9406.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="006" x="9406.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="007" x="9406.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="008" x="9406.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="009" x="9406.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="010" x="9406.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="011" x="9406.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="012" x="9406.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="013" x="9406.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="014" x="10706.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="015" x="10706.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="016" x="10706.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="017" x="10706.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="018" x="11146.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="019" x="11146.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="020" x="11146.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="021" x="11146.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="022" x="11287.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="023" x="11287.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="024" x="11245.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="025" x="11245.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="026" x="11127.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="027" x="11124.0" y="2385.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.finish to BallInterception.loop" source="LeaveGoal.finish" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11610.0" y="2385.0" curvePoint="false"/>
- <arcpath id="001" x="11610.0" y="2416.0" curvePoint="false"/>
- <arcpath id="002" x="12498.0" y="2472.0" curvePoint="false"/>
- <arcpath id="003" x="12510.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="000" x="11124.0" y="2385.0" curvePoint="false"/>
+ <arcpath id="001" x="11124.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="002" x="12012.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="003" x="12024.0" y="2495.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInPenaltyArea.held to BallInterception.LeaveOrStay.T1" source="BallInterception.when.BallInPenaltyArea.held" target="BallInterception.LeaveOrStay.T1"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11910.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="11916.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="12490.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="12490.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="11424.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="11430.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="12004.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="12004.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.LeaveOrStay.T1 to BallInterception.LeaveOrStay.T1.taken" source="BallInterception.LeaveOrStay.T1" target="BallInterception.LeaveOrStay.T1.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12490.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="12490.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="12721.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="12721.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="12004.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="12004.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="12230.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="12230.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.LeaveOrStay.T1.taken to BallInterception.start.DefendOnGoalLine" source="BallInterception.LeaveOrStay.T1.taken" target="BallInterception.start.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12721.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="12721.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="12490.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="12490.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="12230.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="12230.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="12004.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="12004.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.DefendOnGoalLine to action.DefendOnGoalLine" source="BallInterception.start.DefendOnGoalLine" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12490.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="12493.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="12787.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="12787.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="12832.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="12832.0" y="1096.0" curvePoint="false"/>
- <arcpath id="006" x="12608.0" y="1152.0" curvePoint="false"/>
- <arcpath id="007" x="12608.0" y="1206.0" curvePoint="false"/>
- <arcpath id="008" x="12787.0" y="1262.0" curvePoint="false"/>
- <arcpath id="009" x="12787.0" y="1316.0" curvePoint="false"/>
- <arcpath id="010" x="12590.0" y="1372.0" curvePoint="false"/>
- <arcpath id="011" x="12590.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="12004.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="12007.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="12301.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="12301.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="12346.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="12346.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="006" x="12346.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="007" x="11156.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="008" x="11156.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="009" x="11156.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="010" x="11866.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="011" x="11866.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="012" x="12098.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="013" x="12104.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.DefendOnGoalLine to BallInterception.DefendOnGoalLine.running" source="BallInterception.start.DefendOnGoalLine" target="BallInterception.DefendOnGoalLine.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12490.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="12487.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="12470.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="12470.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="12004.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="12001.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="11984.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="11984.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to BallInterception.stop.DefendOnGoalLine" source="action.DefendOnGoalLine" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12590.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12594.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="12893.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="12890.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12104.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12108.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="12407.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="12404.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.DefendOnGoalLine.running to BallInterception.stop.DefendOnGoalLine" source="BallInterception.DefendOnGoalLine.running" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12470.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="12470.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="12501.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="12501.0" y="1096.0" curvePoint="false"/>
- <arcpath id="004" x="11612.0" y="1152.0" curvePoint="false"/>
- <arcpath id="005" x="11612.0" y="1206.0" curvePoint="false"/>
- <arcpath id="006" x="11268.0" y="1262.0" curvePoint="false"/>
- <arcpath id="007" x="11268.0" y="1316.0" curvePoint="false"/>
- <arcpath id="008" x="10652.0" y="1372.0" curvePoint="false"/>
- <arcpath id="009" x="10652.0" y="1426.0" curvePoint="false"/>
- <arcpath id="010" x="12887.0" y="1482.0" curvePoint="false"/>
- <arcpath id="011" x="12890.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="11984.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="11984.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="12336.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="12336.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="004" x="12336.0" y="1100.0" curvePoint="false"/>
+ <arcpath id="005" x="11146.0" y="1100.0" curvePoint="false"/>
+ <arcpath id="006" x="11146.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="007" x="11146.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="008" x="11826.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="009" x="11826.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="010" x="11826.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="011" x="11826.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="012" x="12401.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="013" x="12404.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInPenaltyArea to BallInterception.stop.DefendOnGoalLine" source="NOT_BallInPenaltyArea" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4682.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4685.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="12887.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="12890.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="12401.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="12404.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.DefendOnGoalLine to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12890.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="12893.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="12802.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="12802.0" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="12732.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="12732.0" y="1756.0" curvePoint="false"/>
- <arcpath id="006" x="12662.0" y="1812.0" curvePoint="false"/>
- <arcpath id="007" x="12662.0" y="1866.0" curvePoint="false"/>
- <arcpath id="008" x="12592.0" y="1922.0" curvePoint="false"/>
- <arcpath id="009" x="12592.0" y="1976.0" curvePoint="false"/>
- <arcpath id="010" x="12522.0" y="2032.0" curvePoint="false"/>
- <arcpath id="011" x="12522.0" y="2086.0" curvePoint="false"/>
- <arcpath id="012" x="12480.0" y="2142.0" curvePoint="false"/>
- <arcpath id="013" x="12480.0" y="2196.0" curvePoint="false"/>
- <arcpath id="014" x="12452.0" y="2252.0" curvePoint="false"/>
- <arcpath id="015" x="12452.0" y="2306.0" curvePoint="false"/>
- <arcpath id="016" x="12452.0" y="2362.0" curvePoint="false"/>
- <arcpath id="017" x="12452.0" y="2416.0" curvePoint="false"/>
- <arcpath id="018" x="12507.6" y="2472.0" curvePoint="false"/>
- <arcpath id="019" x="12510.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="000" x="12404.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="12407.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="11966.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="11966.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="12146.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="12146.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="006" x="12146.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="007" x="12146.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="008" x="11706.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="009" x="11706.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="010" x="11966.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="011" x="11966.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="012" x="11994.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="013" x="11994.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="014" x="11966.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="015" x="11966.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="016" x="11966.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="017" x="11966.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="018" x="12021.6" y="2472.0" curvePoint="false"/>
+ <arcpath id="019" x="12024.0" y="2495.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.DefendOnGoalLine to NOT_BallInPenaltyArea" source="BallInterception.stop.DefendOnGoalLine" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12890.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="12887.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="12404.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="12401.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="4685.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="4682.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInPenaltyArea.held to BallInterception.LeaveOrStay.Back" source="BallInterception.when.BallInPenaltyArea.held" target="BallInterception.LeaveOrStay.Back"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11910.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="11910.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="11030.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="11030.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="11424.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="11424.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="10544.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="10544.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.LeaveOrStay.Back to BallInterception.LeaveOrStay.Back.taken" source="BallInterception.LeaveOrStay.Back" target="BallInterception.LeaveOrStay.Back.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11030.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="11030.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="11030.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="11030.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="10544.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="10544.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="10544.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="10544.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.LeaveOrStay.Back.taken to BallInterception.start.Go2HomePosition" source="BallInterception.LeaveOrStay.Back.taken" target="BallInterception.start.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11030.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="11030.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="11030.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="11030.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="10544.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="10544.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="10544.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="10544.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.Go2HomePosition to action.Go2HomePosition" source="BallInterception.start.Go2HomePosition" target="action.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11030.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="11033.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="11807.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="11810.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="10544.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="10547.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="11321.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="11324.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.Go2HomePosition to BallInterception.Go2HomePosition.running" source="BallInterception.start.Go2HomePosition" target="BallInterception.Go2HomePosition.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11030.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="11027.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="11123.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="11123.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="10544.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="10541.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="10637.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="10637.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="action.Go2HomePosition to BallInterception.stop.Go2HomePosition" source="action.Go2HomePosition" target="BallInterception.stop.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11810.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="11810.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="11933.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="11930.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="11324.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="11324.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="11447.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="11444.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.Go2HomePosition.running to BallInterception.stop.Go2HomePosition" source="BallInterception.Go2HomePosition.running" target="BallInterception.stop.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11123.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="11123.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="11927.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="11930.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="10637.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="10637.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="11441.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="11444.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPosition to BallInterception.stop.Go2HomePosition" source="GKInPosition" target="BallInterception.stop.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1729.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1737.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="12445.333333333332" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="12445.333333333332" y="1482.0" curvePoint="false"/>
- <arcpath id="004" x="12312.0" y="1426.0" curvePoint="false"/>
- <arcpath id="005" x="12312.0" y="1372.0" curvePoint="false"/>
- <arcpath id="006" x="12178.666666666666" y="1316.0" curvePoint="false"/>
- <arcpath id="007" x="12178.666666666666" y="1262.0" curvePoint="false"/>
- <arcpath id="008" x="12045.333333333334" y="1206.0" curvePoint="false"/>
- <arcpath id="009" x="12045.333333333334" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="11927.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="11930.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="002" x="1737.0" y="1564.0" curvePoint="false"/>
+ <arcpath id="003" x="10789.0" y="1564.0" curvePoint="false"/>
+ <arcpath id="004" x="10789.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="10789.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="006" x="10824.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="007" x="10824.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="008" x="10782.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="009" x="10782.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="010" x="9946.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="011" x="9946.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="012" x="11441.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="11444.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.Go2HomePosition to BallInterception.after.Go2HomePosition" source="BallInterception.stop.Go2HomePosition" target="BallInterception.after.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11930.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="11933.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="12850.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="12850.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="000" x="11444.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="11447.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="12364.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="12364.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.Go2HomePosition to GKInPosition" source="BallInterception.stop.Go2HomePosition" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11930.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="11927.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="12045.333333333334" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="12045.333333333334" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="12178.666666666666" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="12178.666666666666" y="1316.0" curvePoint="false"/>
- <arcpath id="006" x="12312.0" y="1372.0" curvePoint="false"/>
- <arcpath id="007" x="12312.0" y="1426.0" curvePoint="false"/>
- <arcpath id="008" x="12445.333333333332" y="1482.0" curvePoint="false"/>
- <arcpath id="009" x="12445.333333333332" y="1536.0" curvePoint="false"/>
- <arcpath id="010" x="1737.0" y="1592.0" curvePoint="false"/>
- <arcpath id="011" x="1729.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="11444.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="11441.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="9946.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="9946.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="10782.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="10782.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="006" x="10824.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="007" x="10824.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="008" x="10789.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="009" x="10789.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="010" x="10789.0" y="1564.0" curvePoint="false"/>
+ <arcpath id="011" x="1737.0" y="1564.0" curvePoint="false"/>
+ <arcpath id="012" x="1737.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="013" x="1729.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.after.Go2HomePosition to BallInterception.start.DefendOnGoalLine_2" source="BallInterception.after.Go2HomePosition" target="BallInterception.start.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12850.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="12850.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="12450.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="12450.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="12364.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="12364.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="002" x="11964.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="11964.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.DefendOnGoalLine_2 to action.DefendOnGoalLine" source="BallInterception.start.DefendOnGoalLine_2" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12450.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="12447.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="12584.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="12590.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="11964.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="11961.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="12104.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="12104.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.DefendOnGoalLine_2 to BallInterception.DefendOnGoalLine.running_2" source="BallInterception.start.DefendOnGoalLine_2" target="BallInterception.DefendOnGoalLine.running_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12450.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="12453.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="13230.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="13230.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="11964.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="11967.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="12744.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="12744.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to BallInterception.stop.DefendOnGoalLine_2" source="action.DefendOnGoalLine" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12590.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12598.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="13227.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="13230.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12104.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12112.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="12741.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="12744.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.DefendOnGoalLine.running_2 to BallInterception.stop.DefendOnGoalLine_2" source="BallInterception.DefendOnGoalLine.running_2" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13230.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="13230.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="13233.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="13230.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12744.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12744.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="12747.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="12744.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInPenaltyArea to BallInterception.stop.DefendOnGoalLine_2" source="NOT_BallInPenaltyArea" target="BallInterception.stop.DefendOnGoalLine_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4682.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="4691.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="13227.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="13230.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="002" x="12741.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="003" x="12744.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.DefendOnGoalLine_2 to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13230.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="13233.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="13092.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="13092.0" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="12972.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="12972.0" y="1756.0" curvePoint="false"/>
- <arcpath id="006" x="12852.0" y="1812.0" curvePoint="false"/>
- <arcpath id="007" x="12852.0" y="1866.0" curvePoint="false"/>
- <arcpath id="008" x="12732.0" y="1922.0" curvePoint="false"/>
- <arcpath id="009" x="12732.0" y="1976.0" curvePoint="false"/>
- <arcpath id="010" x="12612.0" y="2032.0" curvePoint="false"/>
- <arcpath id="011" x="12612.0" y="2086.0" curvePoint="false"/>
- <arcpath id="012" x="12492.0" y="2142.0" curvePoint="false"/>
- <arcpath id="013" x="12492.0" y="2196.0" curvePoint="false"/>
- <arcpath id="014" x="12492.0" y="2252.0" curvePoint="false"/>
- <arcpath id="015" x="12492.0" y="2306.0" curvePoint="false"/>
- <arcpath id="016" x="12492.0" y="2362.0" curvePoint="false"/>
- <arcpath id="017" x="12492.0" y="2416.0" curvePoint="false"/>
- <arcpath id="018" x="12512.4" y="2472.0" curvePoint="false"/>
- <arcpath id="019" x="12510.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="000" x="12744.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="12747.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="12526.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="12526.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="12226.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="12226.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="006" x="12226.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="007" x="12226.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="008" x="11766.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="009" x="11766.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="010" x="12006.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="011" x="12006.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="012" x="12006.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="013" x="12006.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="014" x="12006.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="015" x="12006.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="016" x="12006.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="017" x="12006.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="018" x="12026.4" y="2472.0" curvePoint="false"/>
+ <arcpath id="019" x="12024.0" y="2495.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.DefendOnGoalLine_2 to NOT_BallInPenaltyArea" source="BallInterception.stop.DefendOnGoalLine_2" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13230.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="13227.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="12744.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="12741.0" y="1536.0" curvePoint="false"/>
  <arcpath id="002" x="4691.0" y="1592.0" curvePoint="false"/>
  <arcpath id="003" x="4682.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInCloseGoal" source="BallInterception.begin" target="BallInterception.when.BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13850.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="13847.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="14147.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="14147.0" y="216.0" curvePoint="false"/>
- <arcpath id="004" x="11910.0" y="272.0" curvePoint="false"/>
- <arcpath id="005" x="11910.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="13364.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="13355.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="11346.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="11346.0" y="216.0" curvePoint="false"/>
+ <arcpath id="004" x="11424.0" y="272.0" curvePoint="false"/>
+ <arcpath id="005" x="11424.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="BallInCloseGoal to BallInterception.when.BallInCloseGoal" source="BallInCloseGoal" target="BallInterception.when.BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2563.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="2563.0" y="382.0" curvePoint="false"/>
- <arcpath id="002" x="11907.0" y="326.0" curvePoint="false"/>
- <arcpath id="003" x="11910.0" y="295.0" curvePoint="false"/>
+ <arcpath id="002" x="11421.0" y="326.0" curvePoint="false"/>
+ <arcpath id="003" x="11424.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInCloseGoal to BallInterception.when.BallInCloseGoal.held" source="BallInterception.when.BallInCloseGoal" target="BallInterception.when.BallInCloseGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11910.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="11913.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="11914.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="11914.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="12266.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="12266.0" y="515.0" curvePoint="false"/>
+ <arcpath id="000" x="11424.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="11427.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="11446.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="11446.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="11780.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="11780.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInCloseGoal to BallInCloseGoal" source="BallInterception.when.BallInCloseGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11910.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="11907.0" y="326.0" curvePoint="false"/>
+ <arcpath id="000" x="11424.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="11421.0" y="326.0" curvePoint="false"/>
  <arcpath id="002" x="2563.0" y="382.0" curvePoint="false"/>
  <arcpath id="003" x="2563.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInCloseGoal.held to BallInterception.start.GoTowardsTheBall" source="BallInterception.when.BallInCloseGoal.held" target="BallInterception.start.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12266.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="12266.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="11830.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="11830.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="11780.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="11780.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="11344.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="11344.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.GoTowardsTheBall to action.GoTowardsTheBall" source="BallInterception.start.GoTowardsTheBall" target="action.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11830.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="11833.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="12170.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="12170.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="11344.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="11347.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="11679.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="11679.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.GoTowardsTheBall to BallInterception.GoTowardsTheBall.running" source="BallInterception.start.GoTowardsTheBall" target="BallInterception.GoTowardsTheBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11830.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="11827.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="11835.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="11835.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="11344.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="11341.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="11344.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="11344.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="action.GoTowardsTheBall to BallInterception.stop.GoTowardsTheBall" source="action.GoTowardsTheBall" target="BallInterception.stop.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12170.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="12173.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="11833.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="11830.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="11679.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="11682.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="11347.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="11344.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.GoTowardsTheBall.running to BallInterception.stop.GoTowardsTheBall" source="BallInterception.GoTowardsTheBall.running" target="BallInterception.stop.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11835.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="11835.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="11827.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="11830.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="11344.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="11344.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="11341.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="11344.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to BallInterception.stop.GoTowardsTheBall" source="GKClose2Ball" target="BallInterception.stop.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2919.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="2931.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="12212.0" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="12212.0" y="1482.0" curvePoint="false"/>
- <arcpath id="004" x="12268.0" y="1426.0" curvePoint="false"/>
- <arcpath id="005" x="12268.0" y="1372.0" curvePoint="false"/>
- <arcpath id="006" x="12078.666666666666" y="1316.0" curvePoint="false"/>
- <arcpath id="007" x="12078.666666666666" y="1262.0" curvePoint="false"/>
- <arcpath id="008" x="12012.0" y="1206.0" curvePoint="false"/>
- <arcpath id="009" x="12012.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="12219.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="12219.0" y="1042.0" curvePoint="false"/>
- <arcpath id="012" x="11994.0" y="986.0" curvePoint="false"/>
- <arcpath id="013" x="11994.0" y="932.0" curvePoint="false"/>
- <arcpath id="014" x="11827.0" y="876.0" curvePoint="false"/>
- <arcpath id="015" x="11830.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="2931.0" y="1580.0" curvePoint="false"/>
+ <arcpath id="003" x="11726.0" y="1580.0" curvePoint="false"/>
+ <arcpath id="004" x="11726.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="11726.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="006" x="11782.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="007" x="11782.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="008" x="11626.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="009" x="11626.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="010" x="11136.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="011" x="11136.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="012" x="11733.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="11733.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="014" x="11508.0" y="986.0" curvePoint="false"/>
+ <arcpath id="015" x="11508.0" y="932.0" curvePoint="false"/>
+ <arcpath id="016" x="11341.0" y="876.0" curvePoint="false"/>
+ <arcpath id="017" x="11344.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.GoTowardsTheBall to BallInterception.after.GoTowardsTheBall" source="BallInterception.stop.GoTowardsTheBall" target="BallInterception.after.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11830.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="11833.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="12022.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="12022.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="11344.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="11347.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="11536.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="11536.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.GoTowardsTheBall to GKClose2Ball" source="BallInterception.stop.GoTowardsTheBall" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11830.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="11827.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="11994.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="11994.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="12219.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="12219.0" y="1096.0" curvePoint="false"/>
- <arcpath id="006" x="12012.0" y="1152.0" curvePoint="false"/>
- <arcpath id="007" x="12012.0" y="1206.0" curvePoint="false"/>
- <arcpath id="008" x="12078.666666666666" y="1262.0" curvePoint="false"/>
- <arcpath id="009" x="12078.666666666666" y="1316.0" curvePoint="false"/>
- <arcpath id="010" x="12268.0" y="1372.0" curvePoint="false"/>
- <arcpath id="011" x="12268.0" y="1426.0" curvePoint="false"/>
- <arcpath id="012" x="12212.0" y="1482.0" curvePoint="false"/>
- <arcpath id="013" x="12212.0" y="1536.0" curvePoint="false"/>
- <arcpath id="014" x="2931.0" y="1592.0" curvePoint="false"/>
- <arcpath id="015" x="2919.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="11344.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="11341.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="11508.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="11508.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="11733.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="11733.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="006" x="11136.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="007" x="11136.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="008" x="11626.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="009" x="11626.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="010" x="11782.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="011" x="11782.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="012" x="11726.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="013" x="11726.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="014" x="11726.0" y="1580.0" curvePoint="false"/>
+ <arcpath id="015" x="2931.0" y="1580.0" curvePoint="false"/>
+ <arcpath id="016" x="2931.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="017" x="2919.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.after.GoTowardsTheBall to BallInterception.start.CatchBall" source="BallInterception.after.GoTowardsTheBall" target="BallInterception.start.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12022.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="12022.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="12247.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="12247.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="11536.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="11536.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="11761.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="11761.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.CatchBall to action.CatchBall" source="BallInterception.start.CatchBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12247.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="12244.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="11999.5" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="11999.5" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="12007.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="12007.0" y="1316.0" curvePoint="false"/>
- <arcpath id="006" x="12014.5" y="1372.0" curvePoint="false"/>
- <arcpath id="007" x="12014.5" y="1426.0" curvePoint="false"/>
- <arcpath id="008" x="12022.0" y="1482.0" curvePoint="false"/>
- <arcpath id="009" x="12022.0" y="1536.0" curvePoint="false"/>
- <arcpath id="010" x="12029.5" y="1592.0" curvePoint="false"/>
- <arcpath id="011" x="12029.5" y="1646.0" curvePoint="false"/>
- <arcpath id="012" x="12247.0" y="1702.0" curvePoint="false"/>
- <arcpath id="013" x="12250.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="11761.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="11758.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="10226.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="10226.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="10802.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="10802.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="006" x="10844.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="007" x="10844.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="008" x="10809.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="009" x="10809.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="010" x="10826.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="011" x="10826.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="012" x="11781.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="013" x="11784.0" y="1725.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.CatchBall to BallInterception.CatchBall.running" source="BallInterception.start.CatchBall" target="BallInterception.CatchBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12247.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="12250.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="12330.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="12330.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="000" x="11761.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="11764.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="11844.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="11844.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to BallInterception.stop.CatchBall" source="action.CatchBall" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12250.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="12250.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="12032.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="12035.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11784.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11784.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="11552.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="11549.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12330.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="12333.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="14492.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="14492.0" y="1316.0" curvePoint="false"/>
- <arcpath id="004" x="14561.0" y="1372.0" curvePoint="false"/>
- <arcpath id="005" x="14561.0" y="1426.0" curvePoint="false"/>
- <arcpath id="006" x="14580.0" y="1482.0" curvePoint="false"/>
- <arcpath id="007" x="14580.0" y="1536.0" curvePoint="false"/>
- <arcpath id="008" x="14492.0" y="1592.0" curvePoint="false"/>
- <arcpath id="009" x="14492.0" y="1646.0" curvePoint="false"/>
- <arcpath id="010" x="13212.0" y="1702.0" curvePoint="false"/>
- <arcpath id="011" x="13212.0" y="1756.0" curvePoint="false"/>
- <arcpath id="012" x="12038.0" y="1812.0" curvePoint="false"/>
- <arcpath id="013" x="12035.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11844.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="11841.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="002" x="10166.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="10166.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="004" x="10166.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="005" x="10166.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="006" x="10166.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="007" x="10166.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="008" x="10206.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="009" x="10206.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="010" x="11593.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="011" x="11593.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="012" x="11546.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="013" x="11549.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to BallInterception.stop.CatchBall" source="GKHasBall" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1823.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="1835.0" y="1922.0" curvePoint="false"/>
- <arcpath id="002" x="12032.0" y="1866.0" curvePoint="false"/>
- <arcpath id="003" x="12035.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="11546.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="003" x="11549.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.CatchBall to BallInterception.loop" source="BallInterception.stop.CatchBall" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12035.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="12038.0" y="1866.0" curvePoint="false"/>
- <arcpath id="002" x="13232.0" y="1922.0" curvePoint="false"/>
- <arcpath id="003" x="13232.0" y="1976.0" curvePoint="false"/>
- <arcpath id="004" x="12592.0" y="2032.0" curvePoint="false"/>
- <arcpath id="005" x="12592.0" y="2086.0" curvePoint="false"/>
- <arcpath id="006" x="12592.0" y="2142.0" curvePoint="false"/>
- <arcpath id="007" x="12592.0" y="2196.0" curvePoint="false"/>
- <arcpath id="008" x="12592.0" y="2252.0" curvePoint="false"/>
- <arcpath id="009" x="12592.0" y="2306.0" curvePoint="false"/>
- <arcpath id="010" x="12592.0" y="2362.0" curvePoint="false"/>
- <arcpath id="011" x="12592.0" y="2416.0" curvePoint="false"/>
- <arcpath id="012" x="12522.0" y="2472.0" curvePoint="false"/>
- <arcpath id="013" x="12510.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="000" x="11549.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11552.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="11566.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="003" x="11566.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="004" x="11566.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="005" x="11566.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="006" x="11466.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="007" x="11466.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="008" x="11466.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="009" x="11466.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="010" x="11466.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="011" x="11466.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="012" x="12016.8" y="2472.0" curvePoint="false"/>
+ <arcpath id="013" x="12024.0" y="2495.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.CatchBall to GKHasBall" source="BallInterception.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12035.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="12032.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="000" x="11549.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="11546.0" y="1866.0" curvePoint="false"/>
  <arcpath id="002" x="1835.0" y="1922.0" curvePoint="false"/>
  <arcpath id="003" x="1823.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to BallInterception.stop.CatchBall_2" source="action.CatchBall" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12250.0" y="1725.0" curvePoint="false"/>
- <arcpath id="001" x="12262.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="13250.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="13250.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11784.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="001" x="11796.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="002" x="12764.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="12764.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall_2" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12330.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="12327.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="12767.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="12767.0" y="1316.0" curvePoint="false"/>
- <arcpath id="004" x="12542.0" y="1372.0" curvePoint="false"/>
- <arcpath id="005" x="12542.0" y="1426.0" curvePoint="false"/>
- <arcpath id="006" x="12629.5" y="1482.0" curvePoint="false"/>
- <arcpath id="007" x="12629.5" y="1536.0" curvePoint="false"/>
- <arcpath id="008" x="12717.0" y="1592.0" curvePoint="false"/>
- <arcpath id="009" x="12717.0" y="1646.0" curvePoint="false"/>
- <arcpath id="010" x="12804.5" y="1702.0" curvePoint="false"/>
- <arcpath id="011" x="12804.5" y="1756.0" curvePoint="false"/>
- <arcpath id="012" x="13256.0" y="1812.0" curvePoint="false"/>
- <arcpath id="013" x="13250.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="000" x="11844.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="11847.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="002" x="14006.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="14006.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="004" x="14075.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="005" x="14075.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="006" x="14094.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="007" x="14094.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="008" x="14006.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="009" x="14006.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="010" x="12726.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="011" x="12726.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="012" x="12770.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="013" x="12764.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to BallInterception.stop.CatchBall_2" source="NOT_GKClose2Ball" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3051.0" y="1615.0" curvePoint="false"/>
- <arcpath id="001" x="3054.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="3054.0" y="1658.0" curvePoint="false"/>
- <arcpath id="003" x="1739.0" y="1658.0" curvePoint="false"/>
- <arcpath id="004" x="1739.0" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="1739.0" y="1756.0" curvePoint="false"/>
- <arcpath id="006" x="13244.0" y="1812.0" curvePoint="false"/>
- <arcpath id="007" x="13250.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="3060.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="002" x="4506.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="4506.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="004" x="12758.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="005" x="12764.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.CatchBall_2 to BallInterception.loop" source="BallInterception.stop.CatchBall_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13250.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="13250.0" y="1866.0" curvePoint="false"/>
- <arcpath id="002" x="11910.181818181818" y="1922.0" curvePoint="false"/>
- <arcpath id="003" x="11910.181818181818" y="1976.0" curvePoint="false"/>
- <arcpath id="004" x="12026.545454545454" y="2032.0" curvePoint="false"/>
- <arcpath id="005" x="12026.545454545454" y="2086.0" curvePoint="false"/>
- <arcpath id="006" x="12142.909090909092" y="2142.0" curvePoint="false"/>
- <arcpath id="007" x="12142.909090909092" y="2196.0" curvePoint="false"/>
- <arcpath id="008" x="12259.272727272728" y="2252.0" curvePoint="false"/>
- <arcpath id="009" x="12259.272727272728" y="2306.0" curvePoint="false"/>
- <arcpath id="010" x="12375.636363636364" y="2362.0" curvePoint="false"/>
- <arcpath id="011" x="12375.636363636364" y="2416.0" curvePoint="false"/>
- <arcpath id="012" x="12502.8" y="2472.0" curvePoint="false"/>
- <arcpath id="013" x="12510.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="000" x="12764.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="12764.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="12746.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="003" x="12746.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="004" x="12106.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="005" x="12106.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="006" x="12106.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="007" x="12106.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="008" x="12106.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="009" x="12106.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="010" x="12106.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="011" x="12106.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="012" x="12036.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="013" x="12024.0" y="2495.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.CatchBall_2 to NOT_GKClose2Ball" source="BallInterception.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13250.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="13244.0" y="1812.0" curvePoint="false"/>
- <arcpath id="002" x="1739.0" y="1756.0" curvePoint="false"/>
- <arcpath id="003" x="1739.0" y="1702.0" curvePoint="false"/>
- <arcpath id="004" x="1739.0" y="1658.0" curvePoint="false"/>
- <arcpath id="005" x="3054.0" y="1658.0" curvePoint="false"/>
- <arcpath id="006" x="3054.0" y="1646.0" curvePoint="false"/>
- <arcpath id="007" x="3051.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="12764.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="12758.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="002" x="4506.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="003" x="4506.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="004" x="3060.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="005" x="3051.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInOffGoal" source="BallInterception.begin" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13850.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="13841.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="14084.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="14084.0" y="216.0" curvePoint="false"/>
- <arcpath id="004" x="13490.0" y="272.0" curvePoint="false"/>
- <arcpath id="005" x="13490.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="13364.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="13367.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="12986.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="12986.0" y="216.0" curvePoint="false"/>
+ <arcpath id="004" x="13004.0" y="272.0" curvePoint="false"/>
+ <arcpath id="005" x="13004.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="BallInOffGoal to BallInterception.when.BallInOffGoal" source="BallInOffGoal" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4303.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="4303.0" y="382.0" curvePoint="false"/>
- <arcpath id="002" x="13487.0" y="326.0" curvePoint="false"/>
- <arcpath id="003" x="13490.0" y="295.0" curvePoint="false"/>
+ <arcpath id="002" x="13001.0" y="326.0" curvePoint="false"/>
+ <arcpath id="003" x="13004.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInOffGoal to BallInterception.when.BallInOffGoal.held" source="BallInterception.when.BallInOffGoal" target="BallInterception.when.BallInOffGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13490.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="13493.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="13246.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="13246.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="12608.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="12608.0" y="515.0" curvePoint="false"/>
+ <arcpath id="000" x="13004.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="13007.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="11486.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="11486.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="12122.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="12122.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInOffGoal to BallInOffGoal" source="BallInterception.when.BallInOffGoal" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13490.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="13487.0" y="326.0" curvePoint="false"/>
+ <arcpath id="000" x="13004.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="13001.0" y="326.0" curvePoint="false"/>
  <arcpath id="002" x="4303.0" y="382.0" curvePoint="false"/>
  <arcpath id="003" x="4303.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInOffGoal.held to BallInterception.start.Go2HomePosition_2" source="BallInterception.when.BallInOffGoal.held" target="BallInterception.start.Go2HomePosition_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12608.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="12608.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="12151.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="12151.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="12122.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="12122.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="11665.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="11665.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.Go2HomePosition_2 to action.Go2HomePosition" source="BallInterception.start.Go2HomePosition_2" target="action.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12151.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="12148.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="11807.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="11807.0" y="766.0" curvePoint="false"/>
- <arcpath id="004" x="11722.0" y="822.0" curvePoint="false"/>
- <arcpath id="005" x="11722.0" y="876.0" curvePoint="false"/>
- <arcpath id="006" x="11813.0" y="932.0" curvePoint="false"/>
- <arcpath id="007" x="11810.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="11665.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="11662.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="11246.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="11246.0" y="766.0" curvePoint="false"/>
+ <arcpath id="004" x="11246.0" y="822.0" curvePoint="false"/>
+ <arcpath id="005" x="11246.0" y="876.0" curvePoint="false"/>
+ <arcpath id="006" x="11327.0" y="932.0" curvePoint="false"/>
+ <arcpath id="007" x="11324.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.Go2HomePosition_2 to BallInterception.Go2HomePosition.running_2" source="BallInterception.start.Go2HomePosition_2" target="BallInterception.Go2HomePosition.running_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12151.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="12154.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="12379.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="12379.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="11665.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="11668.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="11888.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="11888.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="action.Go2HomePosition to BallInterception.stop.Go2HomePosition_2" source="action.Go2HomePosition" target="BallInterception.stop.Go2HomePosition_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11810.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="11816.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="12526.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="12529.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="11324.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="11330.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="12030.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="12033.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.Go2HomePosition.running_2 to BallInterception.stop.Go2HomePosition_2" source="BallInterception.Go2HomePosition.running_2" target="BallInterception.stop.Go2HomePosition_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12379.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="12379.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="13445.333333333332" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="13445.333333333332" y="876.0" curvePoint="false"/>
- <arcpath id="004" x="12818.666666666668" y="932.0" curvePoint="false"/>
- <arcpath id="005" x="12818.666666666668" y="986.0" curvePoint="false"/>
- <arcpath id="006" x="12532.0" y="1042.0" curvePoint="false"/>
- <arcpath id="007" x="12529.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="11888.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="11888.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="11706.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="11706.0" y="876.0" curvePoint="false"/>
+ <arcpath id="004" x="11839.0" y="932.0" curvePoint="false"/>
+ <arcpath id="005" x="11839.0" y="986.0" curvePoint="false"/>
+ <arcpath id="006" x="12036.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="007" x="12033.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKInPosition to BallInterception.stop.Go2HomePosition_2" source="GKInPosition" target="BallInterception.stop.Go2HomePosition_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1729.0" y="1615.0" curvePoint="false"/>
  <arcpath id="001" x="1741.0" y="1592.0" curvePoint="false"/>
- <arcpath id="002" x="12845.333333333332" y="1536.0" curvePoint="false"/>
- <arcpath id="003" x="12845.333333333332" y="1482.0" curvePoint="false"/>
- <arcpath id="004" x="12781.0" y="1426.0" curvePoint="false"/>
- <arcpath id="005" x="12781.0" y="1372.0" curvePoint="false"/>
- <arcpath id="006" x="12777.0" y="1316.0" curvePoint="false"/>
- <arcpath id="007" x="12777.0" y="1262.0" curvePoint="false"/>
- <arcpath id="008" x="12598.0" y="1206.0" curvePoint="false"/>
- <arcpath id="009" x="12598.0" y="1152.0" curvePoint="false"/>
- <arcpath id="010" x="12526.0" y="1096.0" curvePoint="false"/>
- <arcpath id="011" x="12529.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="002" x="1741.0" y="1568.0" curvePoint="false"/>
+ <arcpath id="003" x="10799.0" y="1568.0" curvePoint="false"/>
+ <arcpath id="004" x="10799.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="005" x="10799.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="006" x="10834.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="007" x="10834.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="008" x="10792.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="009" x="10792.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="010" x="10186.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="011" x="10186.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="012" x="12030.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="013" x="12033.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.Go2HomePosition_2 to BallInterception.after.Go2HomePosition_2" source="BallInterception.stop.Go2HomePosition_2" target="BallInterception.after.Go2HomePosition_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12529.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="12532.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="13890.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="13890.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="000" x="12033.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="12036.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="13404.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="13404.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.Go2HomePosition_2 to GKInPosition" source="BallInterception.stop.Go2HomePosition_2" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12529.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="12526.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="12598.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="12598.0" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="12777.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="12777.0" y="1316.0" curvePoint="false"/>
- <arcpath id="006" x="12781.0" y="1372.0" curvePoint="false"/>
- <arcpath id="007" x="12781.0" y="1426.0" curvePoint="false"/>
- <arcpath id="008" x="12845.333333333332" y="1482.0" curvePoint="false"/>
- <arcpath id="009" x="12845.333333333332" y="1536.0" curvePoint="false"/>
- <arcpath id="010" x="1741.0" y="1592.0" curvePoint="false"/>
- <arcpath id="011" x="1729.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="12033.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="12030.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="10186.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="10186.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="10792.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="10792.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="006" x="10834.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="007" x="10834.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="008" x="10799.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="009" x="10799.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="010" x="10799.0" y="1568.0" curvePoint="false"/>
+ <arcpath id="011" x="1741.0" y="1568.0" curvePoint="false"/>
+ <arcpath id="012" x="1741.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="013" x="1729.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.after.Go2HomePosition_2 to BallInterception.start.DefendOnGoalLine_3" source="BallInterception.after.Go2HomePosition_2" target="BallInterception.start.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13890.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="13890.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="13410.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="13410.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="13404.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="13404.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="002" x="12924.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="12924.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.DefendOnGoalLine_3 to action.DefendOnGoalLine" source="BallInterception.start.DefendOnGoalLine_3" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13410.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="13407.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="12596.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="12590.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="12924.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="12921.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="12110.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="12104.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.DefendOnGoalLine_3 to BallInterception.DefendOnGoalLine.running_3" source="BallInterception.start.DefendOnGoalLine_3" target="BallInterception.DefendOnGoalLine.running_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="13410.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="13413.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="14230.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="14230.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="12924.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="12927.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="13744.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="13744.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to BallInterception.stop.DefendOnGoalLine_3" source="action.DefendOnGoalLine" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12590.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="12602.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="14270.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="14270.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="12104.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="12116.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="13784.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="13784.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.DefendOnGoalLine.running_3 to BallInterception.stop.DefendOnGoalLine_3" source="BallInterception.DefendOnGoalLine.running_3" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="14230.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="14230.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="14276.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="14270.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="13744.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="13744.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="13790.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="13784.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInOffGoal to BallInterception.stop.DefendOnGoalLine_3" source="NOT_BallInOffGoal" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4442.0" y="405.0" curvePoint="false"/>
  <arcpath id="001" x="4448.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="5012.0" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="5012.0" y="546.0" curvePoint="false"/>
- <arcpath id="004" x="4731.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="005" x="4731.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="006" x="4845.0" y="712.0" curvePoint="false"/>
- <arcpath id="007" x="4845.0" y="766.0" curvePoint="false"/>
- <arcpath id="008" x="4958.333333333333" y="822.0" curvePoint="false"/>
- <arcpath id="009" x="4958.333333333333" y="876.0" curvePoint="false"/>
- <arcpath id="010" x="5071.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="011" x="5071.666666666667" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="5185.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="5185.0" y="546.0" curvePoint="false"/>
+ <arcpath id="004" x="5185.0" y="602.0" curvePoint="false"/>
+ <arcpath id="005" x="5185.0" y="656.0" curvePoint="false"/>
+ <arcpath id="006" x="5185.0" y="712.0" curvePoint="false"/>
+ <arcpath id="007" x="5185.0" y="766.0" curvePoint="false"/>
+ <arcpath id="008" x="5185.0" y="822.0" curvePoint="false"/>
+ <arcpath id="009" x="5185.0" y="876.0" curvePoint="false"/>
+ <arcpath id="010" x="5185.0" y="932.0" curvePoint="false"/>
+ <arcpath id="011" x="5185.0" y="986.0" curvePoint="false"/>
  <arcpath id="012" x="5185.0" y="1042.0" curvePoint="false"/>
  <arcpath id="013" x="5185.0" y="1096.0" curvePoint="false"/>
  <arcpath id="014" x="5185.0" y="1152.0" curvePoint="false"/>
@@ -4303,34 +4311,34 @@
  <arcpath id="017" x="4705.0" y="1316.0" curvePoint="false"/>
  <arcpath id="018" x="4705.0" y="1372.0" curvePoint="false"/>
  <arcpath id="019" x="4705.0" y="1426.0" curvePoint="false"/>
- <arcpath id="020" x="14264.0" y="1482.0" curvePoint="false"/>
- <arcpath id="021" x="14270.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="020" x="13778.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="021" x="13784.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.DefendOnGoalLine_3 to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine_3" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="14270.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="14270.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="13965.333333333332" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="13965.333333333332" y="1646.0" curvePoint="false"/>
- <arcpath id="004" x="13678.666666666668" y="1702.0" curvePoint="false"/>
- <arcpath id="005" x="13678.666666666668" y="1756.0" curvePoint="false"/>
- <arcpath id="006" x="13511.0" y="1812.0" curvePoint="false"/>
- <arcpath id="007" x="13511.0" y="1866.0" curvePoint="false"/>
- <arcpath id="008" x="13105.333333333332" y="1922.0" curvePoint="false"/>
- <arcpath id="009" x="13105.333333333332" y="1976.0" curvePoint="false"/>
- <arcpath id="010" x="12818.666666666666" y="2032.0" curvePoint="false"/>
- <arcpath id="011" x="12818.666666666666" y="2086.0" curvePoint="false"/>
- <arcpath id="012" x="12532.0" y="2142.0" curvePoint="false"/>
- <arcpath id="013" x="12532.0" y="2196.0" curvePoint="false"/>
- <arcpath id="014" x="12532.0" y="2252.0" curvePoint="false"/>
- <arcpath id="015" x="12532.0" y="2306.0" curvePoint="false"/>
- <arcpath id="016" x="12532.0" y="2362.0" curvePoint="false"/>
- <arcpath id="017" x="12532.0" y="2416.0" curvePoint="false"/>
- <arcpath id="018" x="12517.2" y="2472.0" curvePoint="false"/>
- <arcpath id="019" x="12510.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="000" x="13784.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="13784.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="13766.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="13766.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="004" x="12686.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="005" x="12686.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="006" x="12686.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="007" x="12686.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="008" x="12686.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="009" x="12686.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="010" x="12046.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="011" x="12046.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="012" x="12046.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="013" x="12046.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="014" x="12046.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="015" x="12046.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="016" x="12046.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="017" x="12046.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="018" x="12031.2" y="2472.0" curvePoint="false"/>
+ <arcpath id="019" x="12024.0" y="2495.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.DefendOnGoalLine_3 to NOT_BallInOffGoal" source="BallInterception.stop.DefendOnGoalLine_3" target="NOT_BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="14270.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="14264.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="000" x="13784.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="13778.0" y="1482.0" curvePoint="false"/>
  <arcpath id="002" x="4705.0" y="1426.0" curvePoint="false"/>
  <arcpath id="003" x="4705.0" y="1372.0" curvePoint="false"/>
  <arcpath id="004" x="4705.0" y="1316.0" curvePoint="false"/>
@@ -4339,216 +4347,216 @@
  <arcpath id="007" x="5185.0" y="1152.0" curvePoint="false"/>
  <arcpath id="008" x="5185.0" y="1096.0" curvePoint="false"/>
  <arcpath id="009" x="5185.0" y="1042.0" curvePoint="false"/>
- <arcpath id="010" x="5071.666666666667" y="986.0" curvePoint="false"/>
- <arcpath id="011" x="5071.666666666667" y="932.0" curvePoint="false"/>
- <arcpath id="012" x="4958.333333333333" y="876.0" curvePoint="false"/>
- <arcpath id="013" x="4958.333333333333" y="822.0" curvePoint="false"/>
- <arcpath id="014" x="4845.0" y="766.0" curvePoint="false"/>
- <arcpath id="015" x="4845.0" y="712.0" curvePoint="false"/>
- <arcpath id="016" x="4731.666666666667" y="656.0" curvePoint="false"/>
- <arcpath id="017" x="4731.666666666667" y="602.0" curvePoint="false"/>
- <arcpath id="018" x="5012.0" y="546.0" curvePoint="false"/>
- <arcpath id="019" x="5012.0" y="492.0" curvePoint="false"/>
+ <arcpath id="010" x="5185.0" y="986.0" curvePoint="false"/>
+ <arcpath id="011" x="5185.0" y="932.0" curvePoint="false"/>
+ <arcpath id="012" x="5185.0" y="876.0" curvePoint="false"/>
+ <arcpath id="013" x="5185.0" y="822.0" curvePoint="false"/>
+ <arcpath id="014" x="5185.0" y="766.0" curvePoint="false"/>
+ <arcpath id="015" x="5185.0" y="712.0" curvePoint="false"/>
+ <arcpath id="016" x="5185.0" y="656.0" curvePoint="false"/>
+ <arcpath id="017" x="5185.0" y="602.0" curvePoint="false"/>
+ <arcpath id="018" x="5185.0" y="546.0" curvePoint="false"/>
+ <arcpath id="019" x="5185.0" y="492.0" curvePoint="false"/>
  <arcpath id="020" x="4448.0" y="436.0" curvePoint="false"/>
  <arcpath id="021" x="4442.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.loop to BallInterception.loop.exit" source="BallInterception.loop" target="BallInterception.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12510.0" y="2495.0" curvePoint="false"/>
- <arcpath id="001" x="12507.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="11753.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="11750.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="000" x="12024.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="001" x="12021.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="002" x="11267.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="11264.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to BallInterception.loop.exit" source="GKHasBall" target="BallInterception.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1823.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1826.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="2665.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="2665.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="001" x="1820.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="65.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="65.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="004" x="65.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="005" x="65.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="006" x="65.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="007" x="65.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="008" x="65.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="009" x="65.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="010" x="65.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="011" x="65.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="012" x="11261.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="013" x="11264.0" y="2605.0" curvePoint="false"/>
+</arc>
+<arc id="BallInterception.loop.exit to BallInterception.end" source="BallInterception.loop.exit" target="BallInterception.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="11264.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="001" x="11264.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="11264.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="003" x="11264.0" y="2715.0" curvePoint="false"/>
+</arc>
+<arc id="BallInterception.loop.exit to GKHasBall" source="BallInterception.loop.exit" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="11264.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="001" x="11261.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="002" x="65.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="003" x="65.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="004" x="65.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="005" x="65.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="006" x="65.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="007" x="65.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="008" x="65.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="009" x="65.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="010" x="65.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="011" x="65.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="012" x="1820.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="013" x="1823.0" y="1945.0" curvePoint="false"/>
+</arc>
+<arc id="BallInterception.loop to BallInterception.loop.again" source="BallInterception.loop" target="BallInterception.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="12024.0" y="2495.0" curvePoint="false"/>
+ <arcpath id="001" x="12027.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="002" x="12144.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="12144.0" y="2605.0" curvePoint="false"/>
+</arc>
+<arc id="NOT_GKHasBall to BallInterception.loop.again" source="NOT_GKHasBall" target="BallInterception.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
+ <arcpath id="001" x="1937.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="2885.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="2885.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="2885.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="2885.0" y="2196.0" curvePoint="false"/>
  <arcpath id="006" x="2885.0" y="2252.0" curvePoint="false"/>
  <arcpath id="007" x="2885.0" y="2306.0" curvePoint="false"/>
  <arcpath id="008" x="2885.0" y="2362.0" curvePoint="false"/>
  <arcpath id="009" x="2885.0" y="2416.0" curvePoint="false"/>
- <arcpath id="010" x="2435.0" y="2472.0" curvePoint="false"/>
- <arcpath id="011" x="2435.0" y="2526.0" curvePoint="false"/>
- <arcpath id="012" x="11747.0" y="2582.0" curvePoint="false"/>
- <arcpath id="013" x="11750.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="010" x="2885.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="011" x="2885.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="012" x="12138.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="013" x="12144.0" y="2605.0" curvePoint="false"/>
 </arc>
-<arc id="BallInterception.loop.exit to BallInterception.end" source="BallInterception.loop.exit" target="BallInterception.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11750.0" y="2605.0" curvePoint="false"/>
- <arcpath id="001" x="11750.0" y="2636.0" curvePoint="false"/>
- <arcpath id="002" x="11750.0" y="2692.0" curvePoint="false"/>
- <arcpath id="003" x="11750.0" y="2715.0" curvePoint="false"/>
+<arc id="BallInterception.loop.again to BallInterception.begin" source="BallInterception.loop.again" target="BallInterception.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="12144.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="001" x="12150.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="002" x="14114.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="003" x="14114.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="004" x="14114.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="005" x="14114.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="006" x="14114.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="007" x="14114.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="008" x="14114.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="009" x="14114.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="010" x="14114.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="011" x="14114.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="012" x="14114.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="013" x="14114.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="014" x="14114.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="015" x="14114.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="016" x="14114.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="017" x="14114.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="018" x="14114.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="019" x="14114.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="020" x="14114.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="021" x="14114.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="022" x="14114.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="023" x="14114.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="024" x="14114.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="025" x="14114.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="026" x="14114.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="027" x="14114.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="028" x="14114.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="029" x="14114.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="030" x="14114.0" y="986.0" curvePoint="false"/>
+ <arcpath id="031" x="14114.0" y="932.0" curvePoint="false"/>
+ <arcpath id="032" x="14114.0" y="876.0" curvePoint="false"/>
+ <arcpath id="033" x="14114.0" y="822.0" curvePoint="false"/>
+ <arcpath id="034" x="14114.0" y="766.0" curvePoint="false"/>
+ <arcpath id="035" x="14114.0" y="712.0" curvePoint="false"/>
+ <arcpath id="036" x="14114.0" y="656.0" curvePoint="false"/>
+ <arcpath id="037" x="14114.0" y="602.0" curvePoint="false"/>
+ <arcpath id="038" x="14114.0" y="546.0" curvePoint="false"/>
+ <arcpath id="039" x="14114.0" y="492.0" curvePoint="false"/>
+ <arcpath id="040" x="14114.0" y="436.0" curvePoint="false"/>
+ <arcpath id="041" x="14114.0" y="382.0" curvePoint="false"/>
+ <arcpath id="042" x="14114.0" y="326.0" curvePoint="false"/>
+ <arcpath id="043" x="14114.0" y="272.0" curvePoint="false"/>
+ <arcpath id="044" x="14114.0" y="216.0" curvePoint="false"/>
+ <arcpath id="045" x="14114.0" y="162.0" curvePoint="false"/>
+ <arcpath id="046" x="13373.0" y="106.0" curvePoint="false"/>
+ <arcpath id="047" x="13364.0" y="75.0" curvePoint="false"/>
 </arc>
-<arc id="BallInterception.loop.exit to GKHasBall" source="BallInterception.loop.exit" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11750.0" y="2605.0" curvePoint="false"/>
- <arcpath id="001" x="11747.0" y="2582.0" curvePoint="false"/>
- <arcpath id="002" x="2435.0" y="2526.0" curvePoint="false"/>
- <arcpath id="003" x="2435.0" y="2472.0" curvePoint="false"/>
+<arc id="BallInterception.loop.again to NOT_GKHasBall" source="BallInterception.loop.again" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="12144.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="001" x="12138.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="002" x="2885.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="003" x="2885.0" y="2472.0" curvePoint="false"/>
  <arcpath id="004" x="2885.0" y="2416.0" curvePoint="false"/>
  <arcpath id="005" x="2885.0" y="2362.0" curvePoint="false"/>
  <arcpath id="006" x="2885.0" y="2306.0" curvePoint="false"/>
  <arcpath id="007" x="2885.0" y="2252.0" curvePoint="false"/>
  <arcpath id="008" x="2885.0" y="2196.0" curvePoint="false"/>
  <arcpath id="009" x="2885.0" y="2142.0" curvePoint="false"/>
- <arcpath id="010" x="2665.0" y="2086.0" curvePoint="false"/>
- <arcpath id="011" x="2665.0" y="2032.0" curvePoint="false"/>
- <arcpath id="012" x="1826.0" y="1976.0" curvePoint="false"/>
- <arcpath id="013" x="1823.0" y="1945.0" curvePoint="false"/>
-</arc>
-<arc id="BallInterception.loop to BallInterception.loop.again" source="BallInterception.loop" target="BallInterception.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12510.0" y="2495.0" curvePoint="false"/>
- <arcpath id="001" x="12513.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="12630.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="12630.0" y="2605.0" curvePoint="false"/>
-</arc>
-<arc id="NOT_GKHasBall to BallInterception.loop.again" source="NOT_GKHasBall" target="BallInterception.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1934.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="1931.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="2155.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="2155.0" y="2086.0" curvePoint="false"/>
- <arcpath id="004" x="2297.0" y="2142.0" curvePoint="false"/>
- <arcpath id="005" x="2297.0" y="2196.0" curvePoint="false"/>
- <arcpath id="006" x="2439.0" y="2252.0" curvePoint="false"/>
- <arcpath id="007" x="2439.0" y="2306.0" curvePoint="false"/>
- <arcpath id="008" x="2581.0" y="2362.0" curvePoint="false"/>
- <arcpath id="009" x="2581.0" y="2416.0" curvePoint="false"/>
- <arcpath id="010" x="2723.0" y="2472.0" curvePoint="false"/>
- <arcpath id="011" x="2723.0" y="2526.0" curvePoint="false"/>
- <arcpath id="012" x="12624.0" y="2582.0" curvePoint="false"/>
- <arcpath id="013" x="12630.0" y="2605.0" curvePoint="false"/>
-</arc>
-<arc id="BallInterception.loop.again to BallInterception.begin" source="BallInterception.loop.again" target="BallInterception.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12630.0" y="2605.0" curvePoint="false"/>
- <arcpath id="001" x="12636.0" y="2582.0" curvePoint="false"/>
- <arcpath id="002" x="14600.0" y="2526.0" curvePoint="false"/>
- <arcpath id="003" x="14600.0" y="2472.0" curvePoint="false"/>
- <arcpath id="004" x="14600.0" y="2416.0" curvePoint="false"/>
- <arcpath id="005" x="14600.0" y="2362.0" curvePoint="false"/>
- <arcpath id="006" x="14600.0" y="2306.0" curvePoint="false"/>
- <arcpath id="007" x="14600.0" y="2252.0" curvePoint="false"/>
- <arcpath id="008" x="14600.0" y="2196.0" curvePoint="false"/>
- <arcpath id="009" x="14600.0" y="2142.0" curvePoint="false"/>
- <arcpath id="010" x="14600.0" y="2086.0" curvePoint="false"/>
- <arcpath id="011" x="14600.0" y="2032.0" curvePoint="false"/>
- <arcpath id="012" x="14600.0" y="1976.0" curvePoint="false"/>
- <arcpath id="013" x="14600.0" y="1922.0" curvePoint="false"/>
- <arcpath id="014" x="14600.0" y="1866.0" curvePoint="false"/>
- <arcpath id="015" x="14600.0" y="1812.0" curvePoint="false"/>
- <arcpath id="016" x="14600.0" y="1756.0" curvePoint="false"/>
- <arcpath id="017" x="14600.0" y="1702.0" curvePoint="false"/>
- <arcpath id="018" x="14600.0" y="1646.0" curvePoint="false"/>
- <arcpath id="019" x="14600.0" y="1592.0" curvePoint="false"/>
- <arcpath id="020" x="14600.0" y="1536.0" curvePoint="false"/>
- <arcpath id="021" x="14600.0" y="1482.0" curvePoint="false"/>
- <arcpath id="022" x="14600.0" y="1426.0" curvePoint="false"/>
- <arcpath id="023" x="14600.0" y="1372.0" curvePoint="false"/>
- <arcpath id="024" x="14600.0" y="1316.0" curvePoint="false"/>
- <arcpath id="025" x="14600.0" y="1262.0" curvePoint="false"/>
- <arcpath id="026" x="14600.0" y="1206.0" curvePoint="false"/>
- <arcpath id="027" x="14600.0" y="1152.0" curvePoint="false"/>
- <arcpath id="028" x="14600.0" y="1096.0" curvePoint="false"/>
- <arcpath id="029" x="14600.0" y="1042.0" curvePoint="false"/>
- <arcpath id="030" x="14600.0" y="986.0" curvePoint="false"/>
- <arcpath id="031" x="14600.0" y="932.0" curvePoint="false"/>
- <arcpath id="032" x="14600.0" y="876.0" curvePoint="false"/>
- <arcpath id="033" x="14600.0" y="822.0" curvePoint="false"/>
- <arcpath id="034" x="14600.0" y="766.0" curvePoint="false"/>
- <arcpath id="035" x="14600.0" y="712.0" curvePoint="false"/>
- <arcpath id="036" x="14600.0" y="656.0" curvePoint="false"/>
- <arcpath id="037" x="14600.0" y="602.0" curvePoint="false"/>
- <arcpath id="038" x="14600.0" y="546.0" curvePoint="false"/>
- <arcpath id="039" x="14600.0" y="492.0" curvePoint="false"/>
- <arcpath id="040" x="14600.0" y="436.0" curvePoint="false"/>
- <arcpath id="041" x="14600.0" y="382.0" curvePoint="false"/>
- <arcpath id="042" x="14600.0" y="326.0" curvePoint="false"/>
- <arcpath id="043" x="14600.0" y="272.0" curvePoint="false"/>
- <arcpath id="044" x="14600.0" y="216.0" curvePoint="false"/>
- <arcpath id="045" x="14600.0" y="162.0" curvePoint="false"/>
- <arcpath id="046" x="13859.0" y="106.0" curvePoint="false"/>
- <arcpath id="047" x="13850.0" y="75.0" curvePoint="false"/>
-</arc>
-<arc id="BallInterception.loop.again to NOT_GKHasBall" source="BallInterception.loop.again" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="12630.0" y="2605.0" curvePoint="false"/>
- <arcpath id="001" x="12624.0" y="2582.0" curvePoint="false"/>
- <arcpath id="002" x="2723.0" y="2526.0" curvePoint="false"/>
- <arcpath id="003" x="2723.0" y="2472.0" curvePoint="false"/>
- <arcpath id="004" x="2581.0" y="2416.0" curvePoint="false"/>
- <arcpath id="005" x="2581.0" y="2362.0" curvePoint="false"/>
- <arcpath id="006" x="2439.0" y="2306.0" curvePoint="false"/>
- <arcpath id="007" x="2439.0" y="2252.0" curvePoint="false"/>
- <arcpath id="008" x="2297.0" y="2196.0" curvePoint="false"/>
- <arcpath id="009" x="2297.0" y="2142.0" curvePoint="false"/>
- <arcpath id="010" x="2155.0" y="2086.0" curvePoint="false"/>
- <arcpath id="011" x="2155.0" y="2032.0" curvePoint="false"/>
- <arcpath id="012" x="1931.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="010" x="2885.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="011" x="2885.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="012" x="1937.0" y="1976.0" curvePoint="false"/>
  <arcpath id="013" x="1934.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.end to BallInterception.finish" source="BallInterception.end" target="BallInterception.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="11750.0" y="2715.0" curvePoint="false"/>
- <arcpath id="001" x="11750.0" y="2746.0" curvePoint="false"/>
- <arcpath id="002" x="9993.0" y="2802.0" curvePoint="false"/>
- <arcpath id="003" x="9990.0" y="2825.0" curvePoint="false"/>
+ <arcpath id="000" x="11264.0" y="2715.0" curvePoint="false"/>
+ <arcpath id="001" x="11264.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="002" x="9507.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="003" x="9504.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="task.BallInterception to BallInterception.finish" source="task.BallInterception" target="BallInterception.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9790.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="9790.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="9772.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="9772.0" y="216.0" curvePoint="false"/>
- <arcpath id="004" x="9772.0" y="272.0" curvePoint="false"/>
- <arcpath id="005" x="9772.0" y="326.0" curvePoint="false"/>
- <arcpath id="006" x="9772.0" y="382.0" curvePoint="false"/>
- <arcpath id="007" x="9772.0" y="436.0" curvePoint="false"/>
- <arcpath id="008" x="9772.0" y="492.0" curvePoint="false"/>
- <arcpath id="009" x="9772.0" y="546.0" curvePoint="false"/>
- <arcpath id="010" x="9772.0" y="602.0" curvePoint="false"/>
- <arcpath id="011" x="9772.0" y="656.0" curvePoint="false"/>
- <arcpath id="012" x="9772.0" y="712.0" curvePoint="false"/>
- <arcpath id="013" x="9772.0" y="766.0" curvePoint="false"/>
- <arcpath id="014" x="9772.0" y="822.0" curvePoint="false"/>
- <arcpath id="015" x="9772.0" y="876.0" curvePoint="false"/>
- <arcpath id="016" x="9772.0" y="932.0" curvePoint="false"/>
- <arcpath id="017" x="9772.0" y="986.0" curvePoint="false"/>
- <arcpath id="018" x="9772.0" y="1042.0" curvePoint="false"/>
- <arcpath id="019" x="9772.0" y="1096.0" curvePoint="false"/>
- <arcpath id="020" x="9772.0" y="1152.0" curvePoint="false"/>
- <arcpath id="021" x="9772.0" y="1206.0" curvePoint="false"/>
- <arcpath id="022" x="9772.0" y="1262.0" curvePoint="false"/>
- <arcpath id="023" x="9772.0" y="1316.0" curvePoint="false"/>
- <arcpath id="024" x="9772.0" y="1372.0" curvePoint="false"/>
- <arcpath id="025" x="9772.0" y="1426.0" curvePoint="false"/>
- <arcpath id="026" x="9772.0" y="1482.0" curvePoint="false"/>
- <arcpath id="027" x="9772.0" y="1536.0" curvePoint="false"/>
- <arcpath id="028" x="9772.0" y="1592.0" curvePoint="false"/>
- <arcpath id="029" x="9772.0" y="1646.0" curvePoint="false"/>
- <arcpath id="030" x="9772.0" y="1702.0" curvePoint="false"/>
- <arcpath id="031" x="9772.0" y="1756.0" curvePoint="false"/>
- <arcpath id="032" x="9772.0" y="1812.0" curvePoint="false"/>
- <arcpath id="033" x="9772.0" y="1866.0" curvePoint="false"/>
- <arcpath id="034" x="9772.0" y="1922.0" curvePoint="false"/>
- <arcpath id="035" x="9772.0" y="1976.0" curvePoint="false"/>
- <arcpath id="036" x="9772.0" y="2032.0" curvePoint="false"/>
- <arcpath id="037" x="9772.0" y="2086.0" curvePoint="false"/>
- <arcpath id="038" x="9772.0" y="2142.0" curvePoint="false"/>
- <arcpath id="039" x="9772.0" y="2196.0" curvePoint="false"/>
- <arcpath id="040" x="9772.0" y="2252.0" curvePoint="false"/>
- <arcpath id="041" x="9772.0" y="2306.0" curvePoint="false"/>
- <arcpath id="042" x="9772.0" y="2362.0" curvePoint="false"/>
- <arcpath id="043" x="9772.0" y="2416.0" curvePoint="false"/>
- <arcpath id="044" x="9772.0" y="2472.0" curvePoint="false"/>
- <arcpath id="045" x="9772.0" y="2526.0" curvePoint="false"/>
- <arcpath id="046" x="9772.0" y="2582.0" curvePoint="false"/>
- <arcpath id="047" x="9772.0" y="2636.0" curvePoint="false"/>
- <arcpath id="048" x="9772.0" y="2692.0" curvePoint="false"/>
- <arcpath id="049" x="9772.0" y="2746.0" curvePoint="false"/>
- <arcpath id="050" x="9987.0" y="2802.0" curvePoint="false"/>
- <arcpath id="051" x="9990.0" y="2825.0" curvePoint="false"/>
+ <arcpath id="000" x="9304.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="9304.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="9286.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="9286.0" y="216.0" curvePoint="false"/>
+ <arcpath id="004" x="9286.0" y="272.0" curvePoint="false"/>
+ <arcpath id="005" x="9286.0" y="326.0" curvePoint="false"/>
+ <arcpath id="006" x="9286.0" y="382.0" curvePoint="false"/>
+ <arcpath id="007" x="9286.0" y="436.0" curvePoint="false"/>
+ <arcpath id="008" x="9286.0" y="492.0" curvePoint="false"/>
+ <arcpath id="009" x="9286.0" y="546.0" curvePoint="false"/>
+ <arcpath id="010" x="9286.0" y="602.0" curvePoint="false"/>
+ <arcpath id="011" x="9286.0" y="656.0" curvePoint="false"/>
+ <arcpath id="012" x="9286.0" y="712.0" curvePoint="false"/>
+ <arcpath id="013" x="9286.0" y="766.0" curvePoint="false"/>
+ <arcpath id="014" x="9286.0" y="822.0" curvePoint="false"/>
+ <arcpath id="015" x="9286.0" y="876.0" curvePoint="false"/>
+ <arcpath id="016" x="9286.0" y="932.0" curvePoint="false"/>
+ <arcpath id="017" x="9286.0" y="986.0" curvePoint="false"/>
+ <arcpath id="018" x="9286.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="019" x="9286.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="020" x="9286.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="021" x="9286.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="022" x="9286.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="023" x="9286.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="024" x="9286.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="025" x="9286.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="026" x="9286.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="027" x="9286.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="028" x="9286.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="029" x="9286.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="030" x="9286.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="031" x="9286.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="032" x="9286.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="033" x="9286.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="034" x="9286.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="035" x="9286.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="036" x="9286.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="037" x="9286.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="038" x="9286.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="039" x="9286.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="040" x="9286.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="041" x="9286.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="042" x="9286.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="043" x="9286.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="044" x="9286.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="045" x="9286.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="046" x="9286.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="047" x="9286.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="048" x="9286.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="049" x="9286.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="050" x="9501.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="051" x="9504.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.finish to plan.done" source="BallInterception.finish" target="plan.done"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="9990.0" y="2825.0" curvePoint="false"/>
- <arcpath id="001" x="9990.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="9990.0" y="2912.0" curvePoint="false"/>
- <arcpath id="003" x="9990.0" y="2935.0" curvePoint="false"/>
+ <arcpath id="000" x="9504.0" y="2825.0" curvePoint="false"/>
+ <arcpath id="001" x="9504.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="002" x="9504.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="003" x="9504.0" y="2935.0" curvePoint="false"/>
 </arc>
 </net>
 </pnml>

@@ -171,25 +171,25 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameStart">
- <graphics><position x="4454.0" y="60.0"/></graphics>
+ <graphics><position x="68.0" y="288.0"/></graphics>
  <name><value>predicate.GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameStart">
- <graphics><position x="4565.0" y="60.0"/></graphics>
+ <graphics><position x="495.0" y="288.0"/></graphics>
  <name><value>predicate.NOT_GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameOver">
- <graphics><position x="4704.0" y="60.0"/></graphics>
+ <graphics><position x="179.0" y="288.0"/></graphics>
  <name><value>predicate.GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameOver">
- <graphics><position x="4808.0" y="60.0"/></graphics>
+ <graphics><position x="283.0" y="288.0"/></graphics>
  <name><value>predicate.NOT_GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -369,7 +369,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GameEnds">
- <graphics><position x="4514.0" y="170.0"/></graphics>
+ <graphics><position x="108.0" y="398.0"/></graphics>
  <name><value>GameEnds</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.000833</value></rate>
@@ -1140,28 +1140,28 @@
  <arcpath id="003" x="4330.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="GameStart to GameEnds" source="GameStart" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4469.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="4469.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="4523.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="4529.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="83.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="83.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="117.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="123.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GameOver to GameEnds" source="NOT_GameOver" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4823.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="4823.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="4535.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="4529.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="298.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="298.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="129.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="123.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="GameEnds to GameStart" source="GameEnds" target="GameStart"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4529.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="4523.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="4469.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="4469.0" y="75.0" curvePoint="false"/>
+ <arcpath id="000" x="123.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="117.0" y="390.0" curvePoint="false"/>
+ <arcpath id="002" x="83.0" y="334.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="GameEnds to GameOver" source="GameEnds" target="GameOver"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4529.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="4529.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="4719.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="4719.0" y="75.0" curvePoint="false"/>
+ <arcpath id="000" x="123.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="123.0" y="390.0" curvePoint="false"/>
+ <arcpath id="002" x="194.0" y="334.0" curvePoint="false"/>
+ <arcpath id="003" x="194.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to GKLosesSightOfBall" source="NOT_GKHasBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3538.0" y="75.0" curvePoint="false"/>

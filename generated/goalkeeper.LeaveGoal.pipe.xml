@@ -123,13 +123,13 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKClose2Ball">
- <graphics><position x="918.0" y="830.0"/></graphics>
+ <graphics><position x="928.0" y="830.0"/></graphics>
  <name><value>predicate.GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKClose2Ball">
- <graphics><position x="1050.0" y="830.0"/></graphics>
+ <graphics><position x="1060.0" y="830.0"/></graphics>
  <name><value>predicate.NOT_GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -171,25 +171,25 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameStart">
- <graphics><position x="3744.0" y="170.0"/></graphics>
+ <graphics><position x="68.0" y="1828.0"/></graphics>
  <name><value>predicate.GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameStart">
- <graphics><position x="3855.0" y="170.0"/></graphics>
+ <graphics><position x="495.0" y="1828.0"/></graphics>
  <name><value>predicate.NOT_GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GameOver">
- <graphics><position x="3994.0" y="170.0"/></graphics>
+ <graphics><position x="179.0" y="1828.0"/></graphics>
  <name><value>predicate.GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameOver">
- <graphics><position x="4098.0" y="170.0"/></graphics>
+ <graphics><position x="283.0" y="1828.0"/></graphics>
  <name><value>predicate.NOT_GameOver</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -207,91 +207,91 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.CloseTheShotAngle">
- <graphics><position x="6649.0" y="610.0"/></graphics>
+ <graphics><position x="6545.0" y="610.0"/></graphics>
  <name><value>action.CloseTheShotAngle</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.KickBall">
- <graphics><position x="6380.0" y="940.0"/></graphics>
+ <graphics><position x="6276.0" y="940.0"/></graphics>
  <name><value>action.KickBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.CatchBall">
- <graphics><position x="6177.0" y="940.0"/></graphics>
+ <graphics><position x="6073.0" y="940.0"/></graphics>
  <name><value>action.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="task.LeaveGoal">
- <graphics><position x="5680.0" y="60.0"/></graphics>
+ <graphics><position x="5576.0" y="60.0"/></graphics>
  <name><value>task.LeaveGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.begin">
- <graphics><position x="6000.0" y="60.0"/></graphics>
+ <graphics><position x="5896.0" y="60.0"/></graphics>
  <name><value>LeaveGoal.begin</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="plan.done">
- <graphics><position x="5680.0" y="1710.0"/></graphics>
+ <graphics><position x="5576.0" y="1710.0"/></graphics>
  <name><value>plan.done</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.end">
- <graphics><position x="6280.0" y="1490.0"/></graphics>
+ <graphics><position x="6176.0" y="1490.0"/></graphics>
  <name><value>LeaveGoal.end</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.loop">
- <graphics><position x="6320.0" y="1270.0"/></graphics>
+ <graphics><position x="6216.0" y="1270.0"/></graphics>
  <name><value>LeaveGoal.loop</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.when.NOT_GKClose2Ball.held">
- <graphics><position x="6320.0" y="390.0"/></graphics>
+ <graphics><position x="6216.0" y="390.0"/></graphics>
  <name><value>LeaveGoal.when.NOT_GKClose2Ball.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.CloseTheShotAngle.running">
- <graphics><position x="6346.0" y="610.0"/></graphics>
+ <graphics><position x="6242.0" y="610.0"/></graphics>
  <name><value>LeaveGoal.CloseTheShotAngle.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.when.GKClose2Ball.held">
- <graphics><position x="5860.0" y="390.0"/></graphics>
+ <graphics><position x="5756.0" y="390.0"/></graphics>
  <name><value>LeaveGoal.when.GKClose2Ball.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.KickOrCatch.T1.taken">
- <graphics><position x="6078.0" y="610.0"/></graphics>
+ <graphics><position x="5974.0" y="610.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T1.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.KickBall.running">
- <graphics><position x="6533.0" y="940.0"/></graphics>
+ <graphics><position x="6429.0" y="940.0"/></graphics>
  <name><value>LeaveGoal.KickBall.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.KickOrCatch.T2.taken">
- <graphics><position x="5820.0" y="610.0"/></graphics>
+ <graphics><position x="5716.0" y="610.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T2.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="LeaveGoal.CatchBall.running">
- <graphics><position x="5940.0" y="940.0"/></graphics>
+ <graphics><position x="5836.0" y="940.0"/></graphics>
  <name><value>LeaveGoal.CatchBall.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -459,7 +459,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="GameEnds">
- <graphics><position x="4265.0" y="280.0"/></graphics>
+ <graphics><position x="108.0" y="1938.0"/></graphics>
  <name><value>GameEnds</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.000833</value></rate>
@@ -486,7 +486,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="CloseTheShotAngle.GKClose2Ball">
- <graphics><position x="4529.0" y="720.0"/></graphics>
+ <graphics><position x="4425.0" y="720.0"/></graphics>
  <name><value>CloseTheShotAngle.GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -495,7 +495,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="CloseTheShotAngle.BallStopped">
- <graphics><position x="5349.0" y="720.0"/></graphics>
+ <graphics><position x="5245.0" y="720.0"/></graphics>
  <name><value>CloseTheShotAngle.BallStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.9</value></rate>
@@ -504,7 +504,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="KickBall.NOT_GKHasBall">
- <graphics><position x="4449.0" y="1050.0"/></graphics>
+ <graphics><position x="4345.0" y="1050.0"/></graphics>
  <name><value>KickBall.NOT_GKHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>2.0</value></rate>
@@ -513,7 +513,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="CatchBall.GKHasBall">
- <graphics><position x="4651.0" y="1050.0"/></graphics>
+ <graphics><position x="4547.0" y="1050.0"/></graphics>
  <name><value>CatchBall.GKHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.2</value></rate>
@@ -522,7 +522,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.when.NOT_GKClose2Ball">
- <graphics><position x="6220.0" y="280.0"/></graphics>
+ <graphics><position x="6116.0" y="280.0"/></graphics>
  <name><value>LeaveGoal.when.NOT_GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -531,7 +531,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.start.CloseTheShotAngle">
- <graphics><position x="6320.0" y="500.0"/></graphics>
+ <graphics><position x="6216.0" y="500.0"/></graphics>
  <name><value>LeaveGoal.start.CloseTheShotAngle</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -540,7 +540,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.CloseTheShotAngle">
- <graphics><position x="6279.0" y="720.0"/></graphics>
+ <graphics><position x="6165.0" y="720.0"/></graphics>
  <name><value>LeaveGoal.stop.CloseTheShotAngle</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -549,7 +549,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.when.GKClose2Ball">
- <graphics><position x="6485.0" y="280.0"/></graphics>
+ <graphics><position x="6381.0" y="280.0"/></graphics>
  <name><value>LeaveGoal.when.GKClose2Ball</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -558,7 +558,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.KickOrCatch.T1">
- <graphics><position x="6036.0" y="500.0"/></graphics>
+ <graphics><position x="5932.0" y="500.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T1</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -567,7 +567,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.start.KickBall">
- <graphics><position x="6043.0" y="720.0"/></graphics>
+ <graphics><position x="5939.0" y="720.0"/></graphics>
  <name><value>LeaveGoal.start.KickBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -576,7 +576,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.KickBall">
- <graphics><position x="6460.0" y="1050.0"/></graphics>
+ <graphics><position x="6356.0" y="1050.0"/></graphics>
  <name><value>LeaveGoal.stop.KickBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -585,7 +585,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.KickOrCatch.T2">
- <graphics><position x="5820.0" y="500.0"/></graphics>
+ <graphics><position x="5716.0" y="500.0"/></graphics>
  <name><value>LeaveGoal.KickOrCatch.T2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -594,7 +594,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.start.CatchBall">
- <graphics><position x="5820.0" y="720.0"/></graphics>
+ <graphics><position x="5716.0" y="720.0"/></graphics>
  <name><value>LeaveGoal.start.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -603,7 +603,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.CatchBall">
- <graphics><position x="6110.0" y="1050.0"/></graphics>
+ <graphics><position x="6016.0" y="1050.0"/></graphics>
  <name><value>LeaveGoal.stop.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -612,7 +612,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.stop.CatchBall_2">
- <graphics><position x="5880.0" y="1050.0"/></graphics>
+ <graphics><position x="5776.0" y="1050.0"/></graphics>
  <name><value>LeaveGoal.stop.CatchBall#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -621,7 +621,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.exit">
- <graphics><position x="6280.0" y="1380.0"/></graphics>
+ <graphics><position x="6176.0" y="1380.0"/></graphics>
  <name><value>LeaveGoal.loop.exit</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -630,7 +630,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.loop.again">
- <graphics><position x="6600.0" y="1380.0"/></graphics>
+ <graphics><position x="6496.0" y="1380.0"/></graphics>
  <name><value>LeaveGoal.loop.again</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -639,7 +639,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="LeaveGoal.finish">
- <graphics><position x="5680.0" y="1600.0"/></graphics>
+ <graphics><position x="5576.0" y="1600.0"/></graphics>
  <name><value>LeaveGoal.finish</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -649,21 +649,21 @@
 </transition>
 <arc id="NOT_GKHasBall to OpponentAttacks" source="NOT_GKHasBall" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="691.6" y="1152.0" curvePoint="false"/>
+ <arcpath id="001" x="684.4" y="1152.0" curvePoint="false"/>
  <arcpath id="002" x="985.0" y="1096.0" curvePoint="false"/>
  <arcpath id="003" x="985.0" y="1042.0" curvePoint="false"/>
  <arcpath id="004" x="985.0" y="986.0" curvePoint="false"/>
  <arcpath id="005" x="985.0" y="932.0" curvePoint="false"/>
- <arcpath id="006" x="1217.0" y="876.0" curvePoint="false"/>
- <arcpath id="007" x="1217.0" y="822.0" curvePoint="false"/>
- <arcpath id="008" x="1118.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="009" x="1118.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="010" x="1185.0" y="656.0" curvePoint="false"/>
- <arcpath id="011" x="1185.0" y="602.0" curvePoint="false"/>
- <arcpath id="012" x="1251.6666666666667" y="546.0" curvePoint="false"/>
- <arcpath id="013" x="1251.6666666666667" y="492.0" curvePoint="false"/>
- <arcpath id="014" x="1318.3333333333335" y="436.0" curvePoint="false"/>
- <arcpath id="015" x="1318.3333333333335" y="382.0" curvePoint="false"/>
+ <arcpath id="006" x="1425.0" y="876.0" curvePoint="false"/>
+ <arcpath id="007" x="1425.0" y="822.0" curvePoint="false"/>
+ <arcpath id="008" x="1385.0" y="766.0" curvePoint="false"/>
+ <arcpath id="009" x="1385.0" y="712.0" curvePoint="false"/>
+ <arcpath id="010" x="1385.0" y="656.0" curvePoint="false"/>
+ <arcpath id="011" x="1385.0" y="602.0" curvePoint="false"/>
+ <arcpath id="012" x="1385.0" y="546.0" curvePoint="false"/>
+ <arcpath id="013" x="1385.0" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="1385.0" y="436.0" curvePoint="false"/>
+ <arcpath id="015" x="1385.0" y="382.0" curvePoint="false"/>
  <arcpath id="016" x="2923.0" y="326.0" curvePoint="false"/>
  <arcpath id="017" x="2923.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -682,21 +682,21 @@
 <arc id="OpponentAttacks to NOT_GKHasBall" source="OpponentAttacks" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2923.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="2923.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="1318.3333333333335" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="1318.3333333333335" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="1251.6666666666667" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="1251.6666666666667" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="1185.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="1185.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="1118.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="1118.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="1217.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="1217.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="1385.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1385.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1385.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1385.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1385.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1385.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1385.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1385.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="1425.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="1425.0" y="876.0" curvePoint="false"/>
  <arcpath id="012" x="985.0" y="932.0" curvePoint="false"/>
  <arcpath id="013" x="985.0" y="986.0" curvePoint="false"/>
  <arcpath id="014" x="985.0" y="1042.0" curvePoint="false"/>
  <arcpath id="015" x="985.0" y="1096.0" curvePoint="false"/>
- <arcpath id="016" x="691.6" y="1152.0" curvePoint="false"/>
+ <arcpath id="016" x="684.4" y="1152.0" curvePoint="false"/>
  <arcpath id="017" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentAttacks to BallInPenaltyArea" source="OpponentAttacks" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -719,19 +719,17 @@
 </arc>
 <arc id="NOT_BallStopped to OpponentShoots" source="NOT_BallStopped" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1868.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="1865.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="1905.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="1905.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="1905.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="1905.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="1905.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="1905.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="1865.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="1865.0" y="382.0" curvePoint="false"/>
- <arcpath id="010" x="1865.0" y="334.0" curvePoint="false"/>
- <arcpath id="011" x="3580.0" y="334.0" curvePoint="false"/>
- <arcpath id="012" x="3580.0" y="326.0" curvePoint="false"/>
- <arcpath id="013" x="3577.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="1859.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1605.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1605.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1605.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1605.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1605.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1605.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1605.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1605.0" y="382.0" curvePoint="false"/>
+ <arcpath id="010" x="3574.0" y="326.0" curvePoint="false"/>
+ <arcpath id="011" x="3577.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to OpponentShoots" source="NOT_GKHasBall" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
@@ -742,18 +740,16 @@
  <arcpath id="005" x="1905.0" y="932.0" curvePoint="false"/>
  <arcpath id="006" x="2003.0" y="876.0" curvePoint="false"/>
  <arcpath id="007" x="2003.0" y="822.0" curvePoint="false"/>
- <arcpath id="008" x="1878.3333333333335" y="766.0" curvePoint="false"/>
- <arcpath id="009" x="1878.3333333333335" y="712.0" curvePoint="false"/>
- <arcpath id="010" x="1865.0" y="656.0" curvePoint="false"/>
- <arcpath id="011" x="1865.0" y="602.0" curvePoint="false"/>
- <arcpath id="012" x="1851.6666666666665" y="546.0" curvePoint="false"/>
- <arcpath id="013" x="1851.6666666666665" y="492.0" curvePoint="false"/>
- <arcpath id="014" x="1838.3333333333335" y="436.0" curvePoint="false"/>
- <arcpath id="015" x="1838.3333333333335" y="382.0" curvePoint="false"/>
- <arcpath id="016" x="1838.3333333333335" y="330.0" curvePoint="false"/>
- <arcpath id="017" x="3574.0" y="330.0" curvePoint="false"/>
- <arcpath id="018" x="3574.0" y="326.0" curvePoint="false"/>
- <arcpath id="019" x="3577.0" y="295.0" curvePoint="false"/>
+ <arcpath id="008" x="1905.0" y="766.0" curvePoint="false"/>
+ <arcpath id="009" x="1905.0" y="712.0" curvePoint="false"/>
+ <arcpath id="010" x="1905.0" y="656.0" curvePoint="false"/>
+ <arcpath id="011" x="1905.0" y="602.0" curvePoint="false"/>
+ <arcpath id="012" x="1905.0" y="546.0" curvePoint="false"/>
+ <arcpath id="013" x="1905.0" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="1905.0" y="436.0" curvePoint="false"/>
+ <arcpath id="015" x="1905.0" y="382.0" curvePoint="false"/>
+ <arcpath id="016" x="3580.0" y="326.0" curvePoint="false"/>
+ <arcpath id="017" x="3577.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallMoving2Goal to OpponentShoots" source="NOT_BallMoving2Goal" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2466.0" y="185.0" curvePoint="false"/>
@@ -769,41 +765,37 @@
 </arc>
 <arc id="OpponentShoots to NOT_BallStopped" source="OpponentShoots" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3577.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="3580.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="3580.0" y="334.0" curvePoint="false"/>
- <arcpath id="003" x="1865.0" y="334.0" curvePoint="false"/>
- <arcpath id="004" x="1865.0" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="1865.0" y="436.0" curvePoint="false"/>
- <arcpath id="006" x="1905.0" y="492.0" curvePoint="false"/>
- <arcpath id="007" x="1905.0" y="546.0" curvePoint="false"/>
- <arcpath id="008" x="1905.0" y="602.0" curvePoint="false"/>
- <arcpath id="009" x="1905.0" y="656.0" curvePoint="false"/>
- <arcpath id="010" x="1905.0" y="712.0" curvePoint="false"/>
- <arcpath id="011" x="1905.0" y="766.0" curvePoint="false"/>
- <arcpath id="012" x="1865.0" y="822.0" curvePoint="false"/>
- <arcpath id="013" x="1868.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="3574.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="1605.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1605.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1605.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1605.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1605.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1605.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1605.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1605.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="1859.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="1868.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentShoots to NOT_GKHasBall" source="OpponentShoots" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3577.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="3574.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="3574.0" y="330.0" curvePoint="false"/>
- <arcpath id="003" x="1838.3333333333335" y="330.0" curvePoint="false"/>
- <arcpath id="004" x="1838.3333333333335" y="382.0" curvePoint="false"/>
- <arcpath id="005" x="1838.3333333333335" y="436.0" curvePoint="false"/>
- <arcpath id="006" x="1851.6666666666665" y="492.0" curvePoint="false"/>
- <arcpath id="007" x="1851.6666666666665" y="546.0" curvePoint="false"/>
- <arcpath id="008" x="1865.0" y="602.0" curvePoint="false"/>
- <arcpath id="009" x="1865.0" y="656.0" curvePoint="false"/>
- <arcpath id="010" x="1878.3333333333335" y="712.0" curvePoint="false"/>
- <arcpath id="011" x="1878.3333333333335" y="766.0" curvePoint="false"/>
- <arcpath id="012" x="2003.0" y="822.0" curvePoint="false"/>
- <arcpath id="013" x="2003.0" y="876.0" curvePoint="false"/>
- <arcpath id="014" x="1905.0" y="932.0" curvePoint="false"/>
- <arcpath id="015" x="1905.0" y="986.0" curvePoint="false"/>
- <arcpath id="016" x="1905.0" y="1042.0" curvePoint="false"/>
- <arcpath id="017" x="1905.0" y="1096.0" curvePoint="false"/>
- <arcpath id="018" x="696.4" y="1152.0" curvePoint="false"/>
- <arcpath id="019" x="694.0" y="1175.0" curvePoint="false"/>
+ <arcpath id="001" x="3580.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="1905.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1905.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1905.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1905.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1905.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1905.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1905.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1905.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="2003.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="2003.0" y="876.0" curvePoint="false"/>
+ <arcpath id="012" x="1905.0" y="932.0" curvePoint="false"/>
+ <arcpath id="013" x="1905.0" y="986.0" curvePoint="false"/>
+ <arcpath id="014" x="1905.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="015" x="1905.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="016" x="696.4" y="1152.0" curvePoint="false"/>
+ <arcpath id="017" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentShoots to BallMoving2Goal" source="OpponentShoots" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3577.0" y="295.0" curvePoint="false"/>
@@ -819,36 +811,36 @@
 </arc>
 <arc id="NOT_BallStopped to BallReachesCloseGoal" source="NOT_BallStopped" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1868.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="1859.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="825.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="825.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="745.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="745.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="745.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="745.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="865.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="865.0" y="382.0" curvePoint="false"/>
- <arcpath id="010" x="2404.0" y="326.0" curvePoint="false"/>
+ <arcpath id="001" x="1871.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1685.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1685.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1685.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1685.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1685.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1685.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1685.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1685.0" y="382.0" curvePoint="false"/>
+ <arcpath id="010" x="2410.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="2407.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallReachesCloseGoal" source="NOT_GKHasBall" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="689.2" y="1152.0" curvePoint="false"/>
+ <arcpath id="001" x="682.0" y="1152.0" curvePoint="false"/>
  <arcpath id="002" x="945.0" y="1096.0" curvePoint="false"/>
  <arcpath id="003" x="945.0" y="1042.0" curvePoint="false"/>
  <arcpath id="004" x="945.0" y="986.0" curvePoint="false"/>
  <arcpath id="005" x="945.0" y="932.0" curvePoint="false"/>
- <arcpath id="006" x="1207.0" y="876.0" curvePoint="false"/>
- <arcpath id="007" x="1207.0" y="822.0" curvePoint="false"/>
- <arcpath id="008" x="958.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="009" x="958.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="010" x="965.0" y="656.0" curvePoint="false"/>
- <arcpath id="011" x="965.0" y="602.0" curvePoint="false"/>
- <arcpath id="012" x="975.0" y="546.0" curvePoint="false"/>
- <arcpath id="013" x="975.0" y="492.0" curvePoint="false"/>
- <arcpath id="014" x="985.0" y="436.0" curvePoint="false"/>
- <arcpath id="015" x="985.0" y="382.0" curvePoint="false"/>
- <arcpath id="016" x="2410.0" y="326.0" curvePoint="false"/>
+ <arcpath id="006" x="915.0" y="876.0" curvePoint="false"/>
+ <arcpath id="007" x="915.0" y="822.0" curvePoint="false"/>
+ <arcpath id="008" x="825.0" y="766.0" curvePoint="false"/>
+ <arcpath id="009" x="825.0" y="712.0" curvePoint="false"/>
+ <arcpath id="010" x="745.0" y="656.0" curvePoint="false"/>
+ <arcpath id="011" x="745.0" y="602.0" curvePoint="false"/>
+ <arcpath id="012" x="745.0" y="546.0" curvePoint="false"/>
+ <arcpath id="013" x="745.0" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="745.0" y="436.0" curvePoint="false"/>
+ <arcpath id="015" x="745.0" y="382.0" curvePoint="false"/>
+ <arcpath id="016" x="2404.0" y="326.0" curvePoint="false"/>
  <arcpath id="017" x="2407.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInCloseGoal to BallReachesCloseGoal" source="NOT_BallInCloseGoal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -871,36 +863,36 @@
 </arc>
 <arc id="BallReachesCloseGoal to NOT_BallStopped" source="BallReachesCloseGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2407.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="2410.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="1685.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1685.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1685.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1685.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1685.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1685.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1685.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1685.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="1871.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="1868.0" y="845.0" curvePoint="false"/>
+</arc>
+<arc id="BallReachesCloseGoal to NOT_GKHasBall" source="BallReachesCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="2407.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="2404.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="865.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="865.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="745.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="745.0" y="436.0" curvePoint="false"/>
  <arcpath id="004" x="745.0" y="492.0" curvePoint="false"/>
  <arcpath id="005" x="745.0" y="546.0" curvePoint="false"/>
  <arcpath id="006" x="745.0" y="602.0" curvePoint="false"/>
  <arcpath id="007" x="745.0" y="656.0" curvePoint="false"/>
  <arcpath id="008" x="825.0" y="712.0" curvePoint="false"/>
  <arcpath id="009" x="825.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="1859.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="1868.0" y="845.0" curvePoint="false"/>
-</arc>
-<arc id="BallReachesCloseGoal to NOT_GKHasBall" source="BallReachesCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2407.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="2410.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="985.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="985.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="975.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="975.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="965.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="965.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="958.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="958.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="1207.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="1207.0" y="876.0" curvePoint="false"/>
+ <arcpath id="010" x="915.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="915.0" y="876.0" curvePoint="false"/>
  <arcpath id="012" x="945.0" y="932.0" curvePoint="false"/>
  <arcpath id="013" x="945.0" y="986.0" curvePoint="false"/>
  <arcpath id="014" x="945.0" y="1042.0" curvePoint="false"/>
  <arcpath id="015" x="945.0" y="1096.0" curvePoint="false"/>
- <arcpath id="016" x="689.2" y="1152.0" curvePoint="false"/>
+ <arcpath id="016" x="682.0" y="1152.0" curvePoint="false"/>
  <arcpath id="017" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to BallInCloseGoal" source="BallReachesCloseGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -923,16 +915,16 @@
 </arc>
 <arc id="NOT_BallStopped to BallEntersGoal" source="NOT_BallStopped" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1868.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="1871.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="2005.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="2005.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="2005.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="2005.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="2005.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="2005.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="1955.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="1955.0" y="382.0" curvePoint="false"/>
- <arcpath id="010" x="3726.0" y="326.0" curvePoint="false"/>
+ <arcpath id="001" x="1865.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1645.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1645.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1645.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1645.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1645.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1645.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1645.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1645.0" y="382.0" curvePoint="false"/>
+ <arcpath id="010" x="3720.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="3723.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallEntersGoal" source="NOT_GKHasBall" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -944,15 +936,15 @@
  <arcpath id="005" x="2005.0" y="932.0" curvePoint="false"/>
  <arcpath id="006" x="2013.0" y="876.0" curvePoint="false"/>
  <arcpath id="007" x="2013.0" y="822.0" curvePoint="false"/>
- <arcpath id="008" x="1971.6666666666665" y="766.0" curvePoint="false"/>
- <arcpath id="009" x="1971.6666666666665" y="712.0" curvePoint="false"/>
- <arcpath id="010" x="1955.0" y="656.0" curvePoint="false"/>
- <arcpath id="011" x="1955.0" y="602.0" curvePoint="false"/>
- <arcpath id="012" x="1938.3333333333335" y="546.0" curvePoint="false"/>
- <arcpath id="013" x="1938.3333333333335" y="492.0" curvePoint="false"/>
- <arcpath id="014" x="1921.6666666666665" y="436.0" curvePoint="false"/>
- <arcpath id="015" x="1921.6666666666665" y="382.0" curvePoint="false"/>
- <arcpath id="016" x="3720.0" y="326.0" curvePoint="false"/>
+ <arcpath id="008" x="2005.0" y="766.0" curvePoint="false"/>
+ <arcpath id="009" x="2005.0" y="712.0" curvePoint="false"/>
+ <arcpath id="010" x="2005.0" y="656.0" curvePoint="false"/>
+ <arcpath id="011" x="2005.0" y="602.0" curvePoint="false"/>
+ <arcpath id="012" x="2005.0" y="546.0" curvePoint="false"/>
+ <arcpath id="013" x="2005.0" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="2005.0" y="436.0" curvePoint="false"/>
+ <arcpath id="015" x="2005.0" y="382.0" curvePoint="false"/>
+ <arcpath id="016" x="3726.0" y="326.0" curvePoint="false"/>
  <arcpath id="017" x="3723.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInGoal to BallEntersGoal" source="NOT_BallInGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -975,29 +967,29 @@
 </arc>
 <arc id="BallEntersGoal to NOT_BallStopped" source="BallEntersGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3723.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="3720.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="1645.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1645.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1645.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1645.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1645.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1645.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1645.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1645.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="1865.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="1868.0" y="845.0" curvePoint="false"/>
+</arc>
+<arc id="BallEntersGoal to NOT_GKHasBall" source="BallEntersGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
+ <arcpath id="000" x="3723.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="3726.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="1955.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="1955.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="2005.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="2005.0" y="436.0" curvePoint="false"/>
  <arcpath id="004" x="2005.0" y="492.0" curvePoint="false"/>
  <arcpath id="005" x="2005.0" y="546.0" curvePoint="false"/>
  <arcpath id="006" x="2005.0" y="602.0" curvePoint="false"/>
  <arcpath id="007" x="2005.0" y="656.0" curvePoint="false"/>
  <arcpath id="008" x="2005.0" y="712.0" curvePoint="false"/>
  <arcpath id="009" x="2005.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="1871.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="1868.0" y="845.0" curvePoint="false"/>
-</arc>
-<arc id="BallEntersGoal to NOT_GKHasBall" source="BallEntersGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3723.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="3720.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="1921.6666666666665" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="1921.6666666666665" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="1938.3333333333335" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="1938.3333333333335" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="1955.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="1955.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="1971.6666666666665" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="1971.6666666666665" y="766.0" curvePoint="false"/>
  <arcpath id="010" x="2013.0" y="822.0" curvePoint="false"/>
  <arcpath id="011" x="2013.0" y="876.0" curvePoint="false"/>
  <arcpath id="012" x="2005.0" y="932.0" curvePoint="false"/>
@@ -1103,21 +1095,21 @@
 </arc>
 <arc id="NOT_GKHasBall to BallLeavesPenaltyArea" source="NOT_GKHasBall" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="694.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="001" x="686.8" y="1152.0" curvePoint="false"/>
  <arcpath id="002" x="1065.0" y="1096.0" curvePoint="false"/>
  <arcpath id="003" x="1065.0" y="1042.0" curvePoint="false"/>
  <arcpath id="004" x="1065.0" y="986.0" curvePoint="false"/>
  <arcpath id="005" x="1065.0" y="932.0" curvePoint="false"/>
- <arcpath id="006" x="1227.0" y="876.0" curvePoint="false"/>
- <arcpath id="007" x="1227.0" y="822.0" curvePoint="false"/>
- <arcpath id="008" x="1218.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="009" x="1218.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="010" x="1295.0" y="656.0" curvePoint="false"/>
- <arcpath id="011" x="1295.0" y="602.0" curvePoint="false"/>
- <arcpath id="012" x="1371.6666666666665" y="546.0" curvePoint="false"/>
- <arcpath id="013" x="1371.6666666666665" y="492.0" curvePoint="false"/>
- <arcpath id="014" x="1448.3333333333335" y="436.0" curvePoint="false"/>
- <arcpath id="015" x="1448.3333333333335" y="382.0" curvePoint="false"/>
+ <arcpath id="006" x="1505.0" y="876.0" curvePoint="false"/>
+ <arcpath id="007" x="1505.0" y="822.0" curvePoint="false"/>
+ <arcpath id="008" x="1505.0" y="766.0" curvePoint="false"/>
+ <arcpath id="009" x="1505.0" y="712.0" curvePoint="false"/>
+ <arcpath id="010" x="1505.0" y="656.0" curvePoint="false"/>
+ <arcpath id="011" x="1505.0" y="602.0" curvePoint="false"/>
+ <arcpath id="012" x="1505.0" y="546.0" curvePoint="false"/>
+ <arcpath id="013" x="1505.0" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="1505.0" y="436.0" curvePoint="false"/>
+ <arcpath id="015" x="1505.0" y="382.0" curvePoint="false"/>
  <arcpath id="016" x="3382.0" y="326.0" curvePoint="false"/>
  <arcpath id="017" x="3382.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1142,21 +1134,21 @@
 <arc id="BallLeavesPenaltyArea to NOT_GKHasBall" source="BallLeavesPenaltyArea" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3382.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="3382.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="1448.3333333333335" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="1448.3333333333335" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="1371.6666666666665" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="1371.6666666666665" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="1295.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="1295.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="1218.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="1218.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="1227.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="1227.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="1505.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1505.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1505.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1505.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1505.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1505.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1505.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1505.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="1505.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="1505.0" y="876.0" curvePoint="false"/>
  <arcpath id="012" x="1065.0" y="932.0" curvePoint="false"/>
  <arcpath id="013" x="1065.0" y="986.0" curvePoint="false"/>
  <arcpath id="014" x="1065.0" y="1042.0" curvePoint="false"/>
  <arcpath id="015" x="1065.0" y="1096.0" curvePoint="false"/>
- <arcpath id="016" x="694.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="016" x="686.8" y="1152.0" curvePoint="false"/>
  <arcpath id="017" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to BallInOffGoal" source="BallLeavesPenaltyArea" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -1174,14 +1166,14 @@
 <arc id="BallStopped to BlockedBallLosesSpeed" source="BallStopped" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1743.0" y="845.0" curvePoint="false"/>
  <arcpath id="001" x="1740.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="65.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="65.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="65.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="65.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="65.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="65.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="65.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="65.0" y="382.0" curvePoint="false"/>
+ <arcpath id="002" x="1725.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1725.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1725.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1725.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1725.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1725.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1725.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1725.0" y="382.0" curvePoint="false"/>
  <arcpath id="010" x="3869.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="3869.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1194,14 +1186,14 @@
 <arc id="BlockedBallLosesSpeed to BallStopped" source="BlockedBallLosesSpeed" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3869.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="3869.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="65.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="65.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="65.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="65.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="65.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="65.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="65.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="65.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="1725.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1725.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1725.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1725.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1725.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1725.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1725.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1725.0" y="766.0" curvePoint="false"/>
  <arcpath id="010" x="1740.0" y="822.0" curvePoint="false"/>
  <arcpath id="011" x="1743.0" y="845.0" curvePoint="false"/>
 </arc>
@@ -1213,9 +1205,9 @@
 </arc>
 <arc id="NOT_GKHasBall to OpponentRecoversBall" source="NOT_GKHasBall" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="682.0" y="1152.0" curvePoint="false"/>
- <arcpath id="002" x="718.3333333333333" y="1096.0" curvePoint="false"/>
- <arcpath id="003" x="718.3333333333333" y="1042.0" curvePoint="false"/>
+ <arcpath id="001" x="694.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="002" x="1645.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="003" x="1645.0" y="1042.0" curvePoint="false"/>
  <arcpath id="004" x="1663.0" y="986.0" curvePoint="false"/>
  <arcpath id="005" x="1663.0" y="955.0" curvePoint="false"/>
 </arc>
@@ -1228,9 +1220,9 @@
 <arc id="OpponentRecoversBall to NOT_GKHasBall" source="OpponentRecoversBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1663.0" y="955.0" curvePoint="false"/>
  <arcpath id="001" x="1663.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="718.3333333333333" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="718.3333333333333" y="1096.0" curvePoint="false"/>
- <arcpath id="004" x="682.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="002" x="1645.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="1645.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="004" x="694.0" y="1152.0" curvePoint="false"/>
  <arcpath id="005" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentRecoversBall to NOT_BallStopped" source="OpponentRecoversBall" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -1248,14 +1240,14 @@
  <arcpath id="005" x="65.0" y="932.0" curvePoint="false"/>
  <arcpath id="006" x="65.0" y="876.0" curvePoint="false"/>
  <arcpath id="007" x="65.0" y="822.0" curvePoint="false"/>
- <arcpath id="008" x="75.0" y="766.0" curvePoint="false"/>
- <arcpath id="009" x="75.0" y="712.0" curvePoint="false"/>
- <arcpath id="010" x="75.0" y="656.0" curvePoint="false"/>
- <arcpath id="011" x="75.0" y="602.0" curvePoint="false"/>
- <arcpath id="012" x="75.0" y="546.0" curvePoint="false"/>
- <arcpath id="013" x="75.0" y="492.0" curvePoint="false"/>
- <arcpath id="014" x="75.0" y="436.0" curvePoint="false"/>
- <arcpath id="015" x="75.0" y="382.0" curvePoint="false"/>
+ <arcpath id="008" x="65.0" y="766.0" curvePoint="false"/>
+ <arcpath id="009" x="65.0" y="712.0" curvePoint="false"/>
+ <arcpath id="010" x="65.0" y="656.0" curvePoint="false"/>
+ <arcpath id="011" x="65.0" y="602.0" curvePoint="false"/>
+ <arcpath id="012" x="65.0" y="546.0" curvePoint="false"/>
+ <arcpath id="013" x="65.0" y="492.0" curvePoint="false"/>
+ <arcpath id="014" x="65.0" y="436.0" curvePoint="false"/>
+ <arcpath id="015" x="65.0" y="382.0" curvePoint="false"/>
  <arcpath id="016" x="83.0" y="326.0" curvePoint="false"/>
  <arcpath id="017" x="83.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1268,14 +1260,14 @@
 <arc id="CaughtBallStops to GKHasBall" source="CaughtBallStops" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="83.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="75.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="75.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="75.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="75.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="75.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="75.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="75.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="75.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="65.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="65.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="65.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="65.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="65.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="65.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="65.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="65.0" y="766.0" curvePoint="false"/>
  <arcpath id="010" x="65.0" y="822.0" curvePoint="false"/>
  <arcpath id="011" x="65.0" y="876.0" curvePoint="false"/>
  <arcpath id="012" x="65.0" y="932.0" curvePoint="false"/>
@@ -1292,16 +1284,16 @@
  <arcpath id="003" x="2466.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="921.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="968.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="968.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="975.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="975.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="965.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="965.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="1095.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="1095.0" y="382.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="946.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1185.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1185.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1185.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1185.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1185.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1185.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1185.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1185.0" y="382.0" curvePoint="false"/>
  <arcpath id="010" x="2595.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="2595.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1326,16 +1318,16 @@
 <arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2595.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="2595.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="1095.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="1095.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="965.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="965.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="975.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="975.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="968.3333333333333" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="968.3333333333333" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="921.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="1185.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1185.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1185.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1185.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1185.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1185.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1185.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1185.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="946.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2595.0" y="295.0" curvePoint="false"/>
@@ -1356,16 +1348,16 @@
  <arcpath id="003" x="1485.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInCloseGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="933.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="1085.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="1085.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="1085.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="1085.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="1085.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="1085.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="875.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="875.0" y="382.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="931.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="965.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="965.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="965.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="965.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="965.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="965.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="965.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="965.0" y="382.0" curvePoint="false"/>
  <arcpath id="010" x="683.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="683.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1390,16 +1382,16 @@
 <arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="683.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="683.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="875.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="875.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="1085.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="1085.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="1085.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="1085.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="1085.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="1085.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="933.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="965.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="965.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="965.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="965.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="965.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="965.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="965.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="965.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="931.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInCloseGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="683.0" y="295.0" curvePoint="false"/>
@@ -1420,16 +1412,16 @@
  <arcpath id="003" x="602.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToPenaltyArea.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToPenaltyArea.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="936.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="1145.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="1145.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="1145.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="1145.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="1145.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="1145.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="975.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="975.0" y="382.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="940.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1085.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1085.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1085.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1085.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1085.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1085.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1085.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1085.0" y="382.0" curvePoint="false"/>
  <arcpath id="010" x="1744.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="1744.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1454,16 +1446,16 @@
 <arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1744.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="1744.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="975.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="975.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="1145.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="1145.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="1145.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="1145.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="1145.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="1145.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="936.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="1085.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1085.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1085.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1085.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1085.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1085.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1085.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1085.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="940.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToPenaltyArea.from_GKInOffGoal to BallInPenaltyArea" source="GKFollowsBallToPenaltyArea.from_GKInOffGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1744.0" y="295.0" curvePoint="false"/>
@@ -1484,16 +1476,16 @@
  <arcpath id="003" x="1228.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInGoal" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="927.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="1005.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="1005.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="1005.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="1005.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="1005.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="1005.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="925.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="925.0" y="382.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="943.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1145.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1145.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1145.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1145.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1145.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1145.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1145.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1145.0" y="382.0" curvePoint="false"/>
  <arcpath id="010" x="2093.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="2093.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1518,16 +1510,16 @@
 <arc id="GKFollowsBallToCloseGoal.from_GKInGoal to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2093.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="2093.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="925.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="925.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="1005.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="1005.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="1005.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="1005.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="1005.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="1005.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="927.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="1145.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1145.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1145.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1145.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1145.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1145.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1145.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1145.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="943.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInGoal to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2093.0" y="295.0" curvePoint="false"/>
@@ -1548,16 +1540,16 @@
  <arcpath id="003" x="1485.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInPenaltyArea" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="930.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="1045.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="1045.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="1045.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="1045.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="1045.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="1045.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="885.0" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="885.0" y="382.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="934.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1005.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1005.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1005.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1005.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1005.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1005.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1005.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1005.0" y="382.0" curvePoint="false"/>
  <arcpath id="010" x="1046.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="1046.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1582,16 +1574,16 @@
 <arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1046.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="1046.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="885.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="885.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="1045.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="1045.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="1045.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="1045.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="1045.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="1045.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="930.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="1005.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1005.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1005.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1005.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1005.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1005.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1005.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1005.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="934.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInPenaltyArea to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInPenaltyArea" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1046.0" y="295.0" curvePoint="false"/>
@@ -1612,16 +1604,16 @@
  <arcpath id="003" x="922.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="GKClose2Ball" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="924.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="982.1428571428572" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="982.1428571428572" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="927.8571428571428" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="927.8571428571428" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="873.5714285714287" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="873.5714285714287" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="819.2857142857143" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="819.2857142857143" y="382.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="937.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="1045.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="1045.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="1045.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="1045.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="1045.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="1045.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="1045.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="1045.0" y="382.0" curvePoint="false"/>
  <arcpath id="010" x="1409.0" y="326.0" curvePoint="false"/>
  <arcpath id="011" x="1409.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -1646,16 +1638,16 @@
 <arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to GKClose2Ball" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1409.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="1409.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="819.2857142857143" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="819.2857142857143" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="873.5714285714287" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="873.5714285714287" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="927.8571428571428" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="927.8571428571428" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="982.1428571428572" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="982.1428571428572" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="924.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="1045.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="1045.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="1045.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="1045.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="1045.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="1045.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="1045.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="1045.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="937.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKFollowsBallToCloseGoal.from_GKInOffGoal to BallInCloseGoal" source="GKFollowsBallToCloseGoal.from_GKInOffGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1409.0" y="295.0" curvePoint="false"/>
@@ -1701,9 +1693,9 @@
 </arc>
 <arc id="NOT_GKHasBall to BallMovesAwayFromGK" source="NOT_GKHasBall" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="686.8" y="1152.0" curvePoint="false"/>
- <arcpath id="002" x="870.0" y="1096.0" curvePoint="false"/>
- <arcpath id="003" x="870.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="001" x="691.6" y="1152.0" curvePoint="false"/>
+ <arcpath id="002" x="1225.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="003" x="1225.0" y="1042.0" curvePoint="false"/>
  <arcpath id="004" x="1450.0" y="986.0" curvePoint="false"/>
  <arcpath id="005" x="1450.0" y="955.0" curvePoint="false"/>
 </arc>
@@ -1714,17 +1706,17 @@
  <arcpath id="003" x="1450.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to BallMovesAwayFromGK" source="GKClose2Ball" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="936.0" y="876.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="946.0" y="876.0" curvePoint="false"/>
  <arcpath id="002" x="1444.0" y="932.0" curvePoint="false"/>
  <arcpath id="003" x="1450.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="BallMovesAwayFromGK to NOT_GKHasBall" source="BallMovesAwayFromGK" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1450.0" y="955.0" curvePoint="false"/>
  <arcpath id="001" x="1450.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="870.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="870.0" y="1096.0" curvePoint="false"/>
- <arcpath id="004" x="686.8" y="1152.0" curvePoint="false"/>
+ <arcpath id="002" x="1225.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="1225.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="004" x="691.6" y="1152.0" curvePoint="false"/>
  <arcpath id="005" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="BallMovesAwayFromGK to NOT_BallStopped" source="BallMovesAwayFromGK" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -1736,8 +1728,8 @@
 <arc id="BallMovesAwayFromGK to NOT_GKClose2Ball" source="BallMovesAwayFromGK" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1450.0" y="955.0" curvePoint="false"/>
  <arcpath id="001" x="1450.0" y="932.0" curvePoint="false"/>
- <arcpath id="002" x="1071.0" y="876.0" curvePoint="false"/>
- <arcpath id="003" x="1065.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="1081.0" y="876.0" curvePoint="false"/>
+ <arcpath id="003" x="1075.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="BallMoving2Goal to GKStartsMoving" source="BallMoving2Goal" target="GKStartsMoving"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2313.0" y="185.0" curvePoint="false"/>
@@ -1764,34 +1756,34 @@
  <arcpath id="003" x="2758.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="GameStart to GameEnds" source="GameStart" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3759.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="3759.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="4274.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="4280.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="83.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="83.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="002" x="117.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="003" x="123.0" y="1953.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GameOver to GameEnds" source="NOT_GameOver" target="GameEnds"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4113.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="4113.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="4286.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="4280.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="298.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="298.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="002" x="129.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="003" x="123.0" y="1953.0" curvePoint="false"/>
 </arc>
 <arc id="GameEnds to GameStart" source="GameEnds" target="GameStart"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4280.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="4274.0" y="272.0" curvePoint="false"/>
- <arcpath id="002" x="3759.0" y="216.0" curvePoint="false"/>
- <arcpath id="003" x="3759.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="123.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="001" x="117.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="002" x="83.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="GameEnds to GameOver" source="GameEnds" target="GameOver"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4280.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="4280.0" y="272.0" curvePoint="false"/>
- <arcpath id="002" x="4009.0" y="216.0" curvePoint="false"/>
- <arcpath id="003" x="4009.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="123.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="001" x="123.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="002" x="194.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="003" x="194.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to GKLosesSightOfBall" source="NOT_GKHasBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
- <arcpath id="001" x="684.4" y="1152.0" curvePoint="false"/>
- <arcpath id="002" x="771.6666666666665" y="1096.0" curvePoint="false"/>
- <arcpath id="003" x="771.6666666666665" y="1042.0" curvePoint="false"/>
+ <arcpath id="001" x="689.2" y="1152.0" curvePoint="false"/>
+ <arcpath id="002" x="1145.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="003" x="1145.0" y="1042.0" curvePoint="false"/>
  <arcpath id="004" x="1276.0" y="986.0" curvePoint="false"/>
  <arcpath id="005" x="1276.0" y="955.0" curvePoint="false"/>
 </arc>
@@ -1804,9 +1796,9 @@
 <arc id="GKLosesSightOfBall to NOT_GKHasBall" source="GKLosesSightOfBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1276.0" y="955.0" curvePoint="false"/>
  <arcpath id="001" x="1276.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="771.6666666666665" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="771.6666666666665" y="1096.0" curvePoint="false"/>
- <arcpath id="004" x="684.4" y="1152.0" curvePoint="false"/>
+ <arcpath id="002" x="1145.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="1145.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="004" x="689.2" y="1152.0" curvePoint="false"/>
  <arcpath id="005" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="GKLosesSightOfBall to NOT_GKSeeBall" source="GKLosesSightOfBall" target="NOT_GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -1828,614 +1820,606 @@
  <arcpath id="003" x="683.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="action.CloseTheShotAngle to CloseTheShotAngle.GKClose2Ball" source="action.CloseTheShotAngle" target="CloseTheShotAngle.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6664.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="6658.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="4544.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="4544.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="6560.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="6554.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="4440.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="4440.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to CloseTheShotAngle.GKClose2Ball" source="GKSeeBall" target="CloseTheShotAngle.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="683.0" y="845.0" curvePoint="false"/>
  <arcpath id="001" x="680.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="4538.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="4544.0" y="735.0" curvePoint="false"/>
+ <arcpath id="002" x="4434.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="4440.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to CloseTheShotAngle.GKClose2Ball" source="NOT_GKClose2Ball" target="CloseTheShotAngle.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1065.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="1062.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="4550.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="4544.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="1075.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="1072.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="4446.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="4440.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.GKClose2Ball to action.CloseTheShotAngle" source="CloseTheShotAngle.GKClose2Ball" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4544.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="4544.0" y="712.0" curvePoint="false"/>
- <arcpath id="002" x="6658.0" y="656.0" curvePoint="false"/>
- <arcpath id="003" x="6664.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="4440.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="4440.0" y="712.0" curvePoint="false"/>
+ <arcpath id="002" x="6554.0" y="656.0" curvePoint="false"/>
+ <arcpath id="003" x="6560.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.GKClose2Ball to GKSeeBall" source="CloseTheShotAngle.GKClose2Ball" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4544.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="4538.0" y="766.0" curvePoint="false"/>
+ <arcpath id="000" x="4440.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="4434.0" y="766.0" curvePoint="false"/>
  <arcpath id="002" x="680.0" y="822.0" curvePoint="false"/>
  <arcpath id="003" x="683.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.GKClose2Ball to GKClose2Ball" source="CloseTheShotAngle.GKClose2Ball" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4544.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="4544.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="939.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="4440.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="4440.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="949.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="action.CloseTheShotAngle to CloseTheShotAngle.BallStopped" source="action.CloseTheShotAngle" target="CloseTheShotAngle.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6664.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="6664.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="5364.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="5364.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="6560.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="6560.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="5260.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="5260.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to CloseTheShotAngle.BallStopped" source="GKSeeBall" target="CloseTheShotAngle.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="683.0" y="845.0" curvePoint="false"/>
  <arcpath id="001" x="686.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="5358.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="5364.0" y="735.0" curvePoint="false"/>
+ <arcpath id="002" x="5254.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="5260.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to CloseTheShotAngle.BallStopped" source="NOT_BallStopped" target="CloseTheShotAngle.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1868.0" y="845.0" curvePoint="false"/>
  <arcpath id="001" x="1877.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="5370.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="5364.0" y="735.0" curvePoint="false"/>
+ <arcpath id="002" x="5266.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="5260.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.BallStopped to action.CloseTheShotAngle" source="CloseTheShotAngle.BallStopped" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5364.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="5364.0" y="712.0" curvePoint="false"/>
- <arcpath id="002" x="6664.0" y="656.0" curvePoint="false"/>
- <arcpath id="003" x="6664.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="5260.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="5260.0" y="712.0" curvePoint="false"/>
+ <arcpath id="002" x="6560.0" y="656.0" curvePoint="false"/>
+ <arcpath id="003" x="6560.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.BallStopped to GKSeeBall" source="CloseTheShotAngle.BallStopped" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5364.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="5358.0" y="766.0" curvePoint="false"/>
+ <arcpath id="000" x="5260.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="5254.0" y="766.0" curvePoint="false"/>
  <arcpath id="002" x="686.0" y="822.0" curvePoint="false"/>
  <arcpath id="003" x="683.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.BallStopped to BallStopped" source="CloseTheShotAngle.BallStopped" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5364.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="5364.0" y="766.0" curvePoint="false"/>
+ <arcpath id="000" x="5260.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="5260.0" y="766.0" curvePoint="false"/>
  <arcpath id="002" x="1746.0" y="822.0" curvePoint="false"/>
  <arcpath id="003" x="1743.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="action.KickBall to KickBall.NOT_GKHasBall" source="action.KickBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6395.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="6392.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="4467.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="4464.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="6291.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="6288.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="4363.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="4360.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to KickBall.NOT_GKHasBall" source="GKSeeBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="683.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="680.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="545.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="545.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="4461.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="4464.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="674.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="385.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="385.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="4357.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="4360.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to KickBall.NOT_GKHasBall" source="GKHasBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="583.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="580.0" y="1152.0" curvePoint="false"/>
- <arcpath id="002" x="4461.0" y="1096.0" curvePoint="false"/>
- <arcpath id="003" x="4464.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="002" x="4357.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="003" x="4360.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to action.KickBall" source="KickBall.NOT_GKHasBall" target="action.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4464.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="4467.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="6392.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="6395.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="4360.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="4363.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="6288.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="6291.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to GKSeeBall" source="KickBall.NOT_GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4464.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="4461.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="545.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="545.0" y="932.0" curvePoint="false"/>
- <arcpath id="004" x="680.0" y="876.0" curvePoint="false"/>
+ <arcpath id="000" x="4360.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="4357.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="385.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="385.0" y="932.0" curvePoint="false"/>
+ <arcpath id="004" x="674.0" y="876.0" curvePoint="false"/>
  <arcpath id="005" x="683.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to NOT_GKHasBall" source="KickBall.NOT_GKHasBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4464.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="4467.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="000" x="4360.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="4363.0" y="1096.0" curvePoint="false"/>
  <arcpath id="002" x="703.6" y="1152.0" curvePoint="false"/>
  <arcpath id="003" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to CatchBall.GKHasBall" source="action.CatchBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6192.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="6186.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="4672.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="4666.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="6088.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="6082.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="4568.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="4562.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to CatchBall.GKHasBall" source="GKSeeBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="683.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="674.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="535.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="535.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="4666.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="4666.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="680.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="485.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="485.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="4556.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="4562.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to CatchBall.GKHasBall" source="GKClose2Ball" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="930.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="385.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="385.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="4660.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="4666.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="940.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="685.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="685.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="4562.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="4562.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to CatchBall.GKHasBall" source="NOT_GKHasBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="706.0" y="1152.0" curvePoint="false"/>
- <arcpath id="002" x="4669.0" y="1096.0" curvePoint="false"/>
- <arcpath id="003" x="4666.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="002" x="4565.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="003" x="4562.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to action.CatchBall" source="CatchBall.GKHasBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4666.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="4672.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="6186.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="6192.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="4562.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="4568.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="6082.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="6088.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKSeeBall" source="CatchBall.GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4666.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="4666.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="535.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="535.0" y="932.0" curvePoint="false"/>
- <arcpath id="004" x="674.0" y="876.0" curvePoint="false"/>
+ <arcpath id="000" x="4562.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="4556.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="485.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="485.0" y="932.0" curvePoint="false"/>
+ <arcpath id="004" x="680.0" y="876.0" curvePoint="false"/>
  <arcpath id="005" x="683.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKClose2Ball" source="CatchBall.GKHasBall" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4666.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="4660.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="385.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="385.0" y="932.0" curvePoint="false"/>
- <arcpath id="004" x="930.0" y="876.0" curvePoint="false"/>
- <arcpath id="005" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="4562.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="4562.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="685.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="685.0" y="932.0" curvePoint="false"/>
+ <arcpath id="004" x="940.0" y="876.0" curvePoint="false"/>
+ <arcpath id="005" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKHasBall" source="CatchBall.GKHasBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4666.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="4663.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="000" x="4562.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="4559.0" y="1096.0" curvePoint="false"/>
  <arcpath id="002" x="586.0" y="1152.0" curvePoint="false"/>
  <arcpath id="003" x="583.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.begin to LeaveGoal.when.NOT_GKClose2Ball" source="LeaveGoal.begin" target="LeaveGoal.when.NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6015.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="6009.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="6047.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="6047.0" y="216.0" curvePoint="false"/>
- <arcpath id="004" x="6235.0" y="272.0" curvePoint="false"/>
- <arcpath id="005" x="6235.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="5911.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="5905.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="5853.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="5853.0" y="216.0" curvePoint="false"/>
+ <arcpath id="004" x="6131.0" y="272.0" curvePoint="false"/>
+ <arcpath id="005" x="6131.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to LeaveGoal.when.NOT_GKClose2Ball" source="NOT_GKClose2Ball" target="LeaveGoal.when.NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1065.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="1068.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="6256.0" y="766.0" curvePoint="false"/>
- <arcpath id="003" x="6256.0" y="712.0" curvePoint="false"/>
- <arcpath id="004" x="6333.0" y="656.0" curvePoint="false"/>
- <arcpath id="005" x="6333.0" y="602.0" curvePoint="false"/>
- <arcpath id="006" x="6249.0" y="546.0" curvePoint="false"/>
- <arcpath id="007" x="6249.0" y="492.0" curvePoint="false"/>
- <arcpath id="008" x="6160.333333333333" y="436.0" curvePoint="false"/>
- <arcpath id="009" x="6160.333333333333" y="382.0" curvePoint="false"/>
- <arcpath id="010" x="6232.0" y="326.0" curvePoint="false"/>
- <arcpath id="011" x="6235.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="1075.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="1078.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="6152.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="6152.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="6229.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="6229.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="6145.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="6145.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="6025.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="6025.0" y="382.0" curvePoint="false"/>
+ <arcpath id="010" x="6128.0" y="326.0" curvePoint="false"/>
+ <arcpath id="011" x="6131.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball to LeaveGoal.when.NOT_GKClose2Ball.held" source="LeaveGoal.when.NOT_GKClose2Ball" target="LeaveGoal.when.NOT_GKClose2Ball.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6235.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="6238.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="6335.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="6335.0" y="405.0" curvePoint="false"/>
+ <arcpath id="000" x="6131.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="6134.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="6231.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="6231.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball to NOT_GKClose2Ball" source="LeaveGoal.when.NOT_GKClose2Ball" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6235.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="6232.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="6160.333333333333" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="6160.333333333333" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="6249.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="6249.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="6333.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="6333.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="6256.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="6256.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="1068.0" y="822.0" curvePoint="false"/>
- <arcpath id="011" x="1065.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="6131.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="6128.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="6025.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="6025.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="6145.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="6145.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="6229.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="6229.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="6152.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="6152.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="1078.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="1075.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball.held to LeaveGoal.start.CloseTheShotAngle" source="LeaveGoal.when.NOT_GKClose2Ball.held" target="LeaveGoal.start.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6335.0" y="405.0" curvePoint="false"/>
- <arcpath id="001" x="6335.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="6335.0" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="6335.0" y="515.0" curvePoint="false"/>
+ <arcpath id="000" x="6231.0" y="405.0" curvePoint="false"/>
+ <arcpath id="001" x="6231.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="6231.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="6231.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CloseTheShotAngle to action.CloseTheShotAngle" source="LeaveGoal.start.CloseTheShotAngle" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6335.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="6338.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="6664.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="6664.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="6231.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="6234.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="6560.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="6560.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CloseTheShotAngle to LeaveGoal.CloseTheShotAngle.running" source="LeaveGoal.start.CloseTheShotAngle" target="LeaveGoal.CloseTheShotAngle.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6335.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="6332.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="6361.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="6361.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="6231.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="6228.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="6257.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="6257.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="action.CloseTheShotAngle to LeaveGoal.stop.CloseTheShotAngle" source="action.CloseTheShotAngle" target="LeaveGoal.stop.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6664.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="6670.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="6297.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="6294.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="6560.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="6566.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="6183.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="6180.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.CloseTheShotAngle.running to LeaveGoal.stop.CloseTheShotAngle" source="LeaveGoal.CloseTheShotAngle.running" target="LeaveGoal.stop.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6361.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="6361.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="6291.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="6294.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="6257.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="6257.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="6177.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="6180.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to LeaveGoal.stop.CloseTheShotAngle" source="GKClose2Ball" target="LeaveGoal.stop.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="945.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="945.0" y="774.0" curvePoint="false"/>
- <arcpath id="003" x="6291.0" y="774.0" curvePoint="false"/>
- <arcpath id="004" x="6291.0" y="766.0" curvePoint="false"/>
- <arcpath id="005" x="6294.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="952.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="6177.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="6180.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CloseTheShotAngle to LeaveGoal.loop" source="LeaveGoal.stop.CloseTheShotAngle" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6294.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="6297.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="6097.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="6097.0" y="876.0" curvePoint="false"/>
- <arcpath id="004" x="6334.0" y="932.0" curvePoint="false"/>
- <arcpath id="005" x="6334.0" y="986.0" curvePoint="false"/>
- <arcpath id="006" x="6323.0" y="1042.0" curvePoint="false"/>
- <arcpath id="007" x="6323.0" y="1096.0" curvePoint="false"/>
- <arcpath id="008" x="6262.0" y="1152.0" curvePoint="false"/>
- <arcpath id="009" x="6262.0" y="1206.0" curvePoint="false"/>
- <arcpath id="010" x="6338.0" y="1262.0" curvePoint="false"/>
- <arcpath id="011" x="6335.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="6180.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="6183.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="5773.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="5773.0" y="876.0" curvePoint="false"/>
+ <arcpath id="004" x="5773.0" y="932.0" curvePoint="false"/>
+ <arcpath id="005" x="5773.0" y="986.0" curvePoint="false"/>
+ <arcpath id="006" x="6003.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="007" x="6003.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="008" x="6193.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="009" x="6193.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="010" x="6228.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="011" x="6231.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CloseTheShotAngle to GKClose2Ball" source="LeaveGoal.stop.CloseTheShotAngle" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6294.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="6291.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="6291.0" y="774.0" curvePoint="false"/>
- <arcpath id="003" x="945.0" y="774.0" curvePoint="false"/>
- <arcpath id="004" x="945.0" y="822.0" curvePoint="false"/>
- <arcpath id="005" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="6180.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="6177.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="952.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.begin to LeaveGoal.when.GKClose2Ball" source="LeaveGoal.begin" target="LeaveGoal.when.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6015.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="6015.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="6057.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="6057.0" y="216.0" curvePoint="false"/>
- <arcpath id="004" x="6500.0" y="272.0" curvePoint="false"/>
- <arcpath id="005" x="6500.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="5911.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="5911.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="5913.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="5913.0" y="216.0" curvePoint="false"/>
+ <arcpath id="004" x="6396.0" y="272.0" curvePoint="false"/>
+ <arcpath id="005" x="6396.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to LeaveGoal.when.GKClose2Ball" source="GKClose2Ball" target="LeaveGoal.when.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="933.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="942.0" y="822.0" curvePoint="false"/>
- <arcpath id="002" x="942.0" y="770.0" curvePoint="false"/>
- <arcpath id="003" x="6266.0" y="770.0" curvePoint="false"/>
- <arcpath id="004" x="6266.0" y="766.0" curvePoint="false"/>
- <arcpath id="005" x="6266.0" y="712.0" curvePoint="false"/>
- <arcpath id="006" x="6636.0" y="656.0" curvePoint="false"/>
- <arcpath id="007" x="6636.0" y="602.0" curvePoint="false"/>
- <arcpath id="008" x="6259.0" y="546.0" curvePoint="false"/>
- <arcpath id="009" x="6259.0" y="492.0" curvePoint="false"/>
- <arcpath id="010" x="6257.0" y="436.0" curvePoint="false"/>
- <arcpath id="011" x="6257.0" y="382.0" curvePoint="false"/>
- <arcpath id="012" x="6503.0" y="326.0" curvePoint="false"/>
- <arcpath id="013" x="6500.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="943.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="955.0" y="822.0" curvePoint="false"/>
+ <arcpath id="002" x="6434.0" y="766.0" curvePoint="false"/>
+ <arcpath id="003" x="6434.0" y="712.0" curvePoint="false"/>
+ <arcpath id="004" x="6532.0" y="656.0" curvePoint="false"/>
+ <arcpath id="005" x="6532.0" y="602.0" curvePoint="false"/>
+ <arcpath id="006" x="6492.0" y="546.0" curvePoint="false"/>
+ <arcpath id="007" x="6492.0" y="492.0" curvePoint="false"/>
+ <arcpath id="008" x="6513.0" y="436.0" curvePoint="false"/>
+ <arcpath id="009" x="6513.0" y="382.0" curvePoint="false"/>
+ <arcpath id="010" x="6399.0" y="326.0" curvePoint="false"/>
+ <arcpath id="011" x="6396.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball to LeaveGoal.when.GKClose2Ball.held" source="LeaveGoal.when.GKClose2Ball" target="LeaveGoal.when.GKClose2Ball.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6500.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="6497.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="5875.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="5875.0" y="405.0" curvePoint="false"/>
+ <arcpath id="000" x="6396.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="6393.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="5771.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="5771.0" y="405.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball to GKClose2Ball" source="LeaveGoal.when.GKClose2Ball" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6500.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="6503.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="6257.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="6257.0" y="436.0" curvePoint="false"/>
- <arcpath id="004" x="6259.0" y="492.0" curvePoint="false"/>
- <arcpath id="005" x="6259.0" y="546.0" curvePoint="false"/>
- <arcpath id="006" x="6636.0" y="602.0" curvePoint="false"/>
- <arcpath id="007" x="6636.0" y="656.0" curvePoint="false"/>
- <arcpath id="008" x="6266.0" y="712.0" curvePoint="false"/>
- <arcpath id="009" x="6266.0" y="766.0" curvePoint="false"/>
- <arcpath id="010" x="6266.0" y="770.0" curvePoint="false"/>
- <arcpath id="011" x="942.0" y="770.0" curvePoint="false"/>
- <arcpath id="012" x="942.0" y="822.0" curvePoint="false"/>
- <arcpath id="013" x="933.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="6396.0" y="295.0" curvePoint="false"/>
+ <arcpath id="001" x="6399.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="6513.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="6513.0" y="436.0" curvePoint="false"/>
+ <arcpath id="004" x="6492.0" y="492.0" curvePoint="false"/>
+ <arcpath id="005" x="6492.0" y="546.0" curvePoint="false"/>
+ <arcpath id="006" x="6532.0" y="602.0" curvePoint="false"/>
+ <arcpath id="007" x="6532.0" y="656.0" curvePoint="false"/>
+ <arcpath id="008" x="6434.0" y="712.0" curvePoint="false"/>
+ <arcpath id="009" x="6434.0" y="766.0" curvePoint="false"/>
+ <arcpath id="010" x="955.0" y="822.0" curvePoint="false"/>
+ <arcpath id="011" x="943.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball.held to LeaveGoal.KickOrCatch.T1" source="LeaveGoal.when.GKClose2Ball.held" target="LeaveGoal.KickOrCatch.T1"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5875.0" y="405.0" curvePoint="false"/>
- <arcpath id="001" x="5878.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="6051.0" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="6051.0" y="515.0" curvePoint="false"/>
+ <arcpath id="000" x="5771.0" y="405.0" curvePoint="false"/>
+ <arcpath id="001" x="5774.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="5947.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="5947.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T1 to LeaveGoal.KickOrCatch.T1.taken" source="LeaveGoal.KickOrCatch.T1" target="LeaveGoal.KickOrCatch.T1.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6051.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="6051.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="6093.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="6093.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="5947.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="5947.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="5989.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="5989.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T1.taken to LeaveGoal.start.KickBall" source="LeaveGoal.KickOrCatch.T1.taken" target="LeaveGoal.start.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6093.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="6093.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="6058.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="6058.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="5989.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="5989.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="5954.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="5954.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.KickBall to action.KickBall" source="LeaveGoal.start.KickBall" target="action.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6058.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="6061.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="6062.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="6062.0" y="876.0" curvePoint="false"/>
- <arcpath id="004" x="6395.0" y="932.0" curvePoint="false"/>
- <arcpath id="005" x="6395.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="5954.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="5951.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="5993.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="5993.0" y="876.0" curvePoint="false"/>
+ <arcpath id="004" x="6291.0" y="932.0" curvePoint="false"/>
+ <arcpath id="005" x="6291.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.KickBall to LeaveGoal.KickBall.running" source="LeaveGoal.start.KickBall" target="LeaveGoal.KickBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6058.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="6055.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="6032.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="6032.0" y="876.0" curvePoint="false"/>
- <arcpath id="004" x="6548.0" y="932.0" curvePoint="false"/>
- <arcpath id="005" x="6548.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="5954.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="5957.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="6073.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="6073.0" y="876.0" curvePoint="false"/>
+ <arcpath id="004" x="6444.0" y="932.0" curvePoint="false"/>
+ <arcpath id="005" x="6444.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="action.KickBall to LeaveGoal.stop.KickBall" source="action.KickBall" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6395.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="6398.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="6475.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="6475.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="6291.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="6294.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="6371.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="6371.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickBall.running to LeaveGoal.stop.KickBall" source="LeaveGoal.KickBall.running" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6548.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="6548.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="6481.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="6475.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="6444.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="6444.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="6377.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="6371.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to LeaveGoal.stop.KickBall" source="NOT_GKClose2Ball" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1065.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="1065.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="485.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="485.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="6469.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="6475.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="1075.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="1075.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="765.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="765.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="6365.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="6371.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.KickBall to LeaveGoal.loop" source="LeaveGoal.stop.KickBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6475.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="6475.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="6387.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="6387.0" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="6344.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="6335.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="6371.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="6371.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="6233.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="6233.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="6234.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="6231.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.KickBall to NOT_GKClose2Ball" source="LeaveGoal.stop.KickBall" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6475.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="6469.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="485.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="485.0" y="932.0" curvePoint="false"/>
- <arcpath id="004" x="1065.0" y="876.0" curvePoint="false"/>
- <arcpath id="005" x="1065.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="6371.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="6365.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="765.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="765.0" y="932.0" curvePoint="false"/>
+ <arcpath id="004" x="1075.0" y="876.0" curvePoint="false"/>
+ <arcpath id="005" x="1075.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball.held to LeaveGoal.KickOrCatch.T2" source="LeaveGoal.when.GKClose2Ball.held" target="LeaveGoal.KickOrCatch.T2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5875.0" y="405.0" curvePoint="false"/>
- <arcpath id="001" x="5872.0" y="436.0" curvePoint="false"/>
- <arcpath id="002" x="5835.0" y="492.0" curvePoint="false"/>
- <arcpath id="003" x="5835.0" y="515.0" curvePoint="false"/>
+ <arcpath id="000" x="5771.0" y="405.0" curvePoint="false"/>
+ <arcpath id="001" x="5768.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="5731.0" y="492.0" curvePoint="false"/>
+ <arcpath id="003" x="5731.0" y="515.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T2 to LeaveGoal.KickOrCatch.T2.taken" source="LeaveGoal.KickOrCatch.T2" target="LeaveGoal.KickOrCatch.T2.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5835.0" y="515.0" curvePoint="false"/>
- <arcpath id="001" x="5835.0" y="546.0" curvePoint="false"/>
- <arcpath id="002" x="5835.0" y="602.0" curvePoint="false"/>
- <arcpath id="003" x="5835.0" y="625.0" curvePoint="false"/>
+ <arcpath id="000" x="5731.0" y="515.0" curvePoint="false"/>
+ <arcpath id="001" x="5731.0" y="546.0" curvePoint="false"/>
+ <arcpath id="002" x="5731.0" y="602.0" curvePoint="false"/>
+ <arcpath id="003" x="5731.0" y="625.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.KickOrCatch.T2.taken to LeaveGoal.start.CatchBall" source="LeaveGoal.KickOrCatch.T2.taken" target="LeaveGoal.start.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5835.0" y="625.0" curvePoint="false"/>
- <arcpath id="001" x="5835.0" y="656.0" curvePoint="false"/>
- <arcpath id="002" x="5835.0" y="712.0" curvePoint="false"/>
- <arcpath id="003" x="5835.0" y="735.0" curvePoint="false"/>
+ <arcpath id="000" x="5731.0" y="625.0" curvePoint="false"/>
+ <arcpath id="001" x="5731.0" y="656.0" curvePoint="false"/>
+ <arcpath id="002" x="5731.0" y="712.0" curvePoint="false"/>
+ <arcpath id="003" x="5731.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CatchBall to action.CatchBall" source="LeaveGoal.start.CatchBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5835.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="5838.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="5907.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="5907.0" y="876.0" curvePoint="false"/>
- <arcpath id="004" x="6192.0" y="932.0" curvePoint="false"/>
- <arcpath id="005" x="6192.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="5731.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="5734.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="5893.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="5893.0" y="876.0" curvePoint="false"/>
+ <arcpath id="004" x="6088.0" y="932.0" curvePoint="false"/>
+ <arcpath id="005" x="6088.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CatchBall to LeaveGoal.CatchBall.running" source="LeaveGoal.start.CatchBall" target="LeaveGoal.CatchBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5835.0" y="735.0" curvePoint="false"/>
- <arcpath id="001" x="5832.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="5877.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="5877.0" y="876.0" curvePoint="false"/>
- <arcpath id="004" x="5955.0" y="932.0" curvePoint="false"/>
- <arcpath id="005" x="5955.0" y="955.0" curvePoint="false"/>
+ <arcpath id="000" x="5731.0" y="735.0" curvePoint="false"/>
+ <arcpath id="001" x="5728.0" y="766.0" curvePoint="false"/>
+ <arcpath id="002" x="5833.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="5833.0" y="876.0" curvePoint="false"/>
+ <arcpath id="004" x="5851.0" y="932.0" curvePoint="false"/>
+ <arcpath id="005" x="5851.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to LeaveGoal.stop.CatchBall" source="action.CatchBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6192.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="6198.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="6128.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="6125.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="6088.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="6094.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="6034.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="6031.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5955.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="5958.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="6122.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="6125.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="5851.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="5854.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="6028.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="6031.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="583.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="592.0" y="1152.0" curvePoint="false"/>
- <arcpath id="002" x="6122.0" y="1096.0" curvePoint="false"/>
- <arcpath id="003" x="6125.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="002" x="6028.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="003" x="6031.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6125.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="6128.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="6147.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="6147.0" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="6332.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="6335.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="6031.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="6034.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="6273.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="6273.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="6240.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="6231.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6125.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="6122.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="000" x="6031.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="6028.0" y="1096.0" curvePoint="false"/>
  <arcpath id="002" x="592.0" y="1152.0" curvePoint="false"/>
  <arcpath id="003" x="583.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to LeaveGoal.stop.CatchBall_2" source="action.CatchBall" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6192.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="6192.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="5901.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="5895.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="6088.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="6088.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="5797.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="5791.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.CatchBall.running to LeaveGoal.stop.CatchBall_2" source="LeaveGoal.CatchBall.running" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5955.0" y="955.0" curvePoint="false"/>
- <arcpath id="001" x="5952.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="5895.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="5895.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="5851.0" y="955.0" curvePoint="false"/>
+ <arcpath id="001" x="5848.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="5791.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="5791.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1065.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="1059.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="200.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="200.0" y="986.0" curvePoint="false"/>
- <arcpath id="004" x="5889.0" y="1042.0" curvePoint="false"/>
- <arcpath id="005" x="5895.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="000" x="1075.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="1069.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="105.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="105.0" y="986.0" curvePoint="false"/>
+ <arcpath id="004" x="5785.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="005" x="5791.0" y="1065.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5895.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="5895.0" y="1096.0" curvePoint="false"/>
- <arcpath id="002" x="6097.0" y="1152.0" curvePoint="false"/>
- <arcpath id="003" x="6097.0" y="1206.0" curvePoint="false"/>
- <arcpath id="004" x="6326.0" y="1262.0" curvePoint="false"/>
- <arcpath id="005" x="6335.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="000" x="5791.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="5791.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="6153.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="003" x="6153.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="004" x="6222.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="005" x="6231.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5895.0" y="1065.0" curvePoint="false"/>
- <arcpath id="001" x="5889.0" y="1042.0" curvePoint="false"/>
- <arcpath id="002" x="200.0" y="986.0" curvePoint="false"/>
- <arcpath id="003" x="200.0" y="932.0" curvePoint="false"/>
- <arcpath id="004" x="1059.0" y="876.0" curvePoint="false"/>
- <arcpath id="005" x="1065.0" y="845.0" curvePoint="false"/>
+ <arcpath id="000" x="5791.0" y="1065.0" curvePoint="false"/>
+ <arcpath id="001" x="5785.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="002" x="105.0" y="986.0" curvePoint="false"/>
+ <arcpath id="003" x="105.0" y="932.0" curvePoint="false"/>
+ <arcpath id="004" x="1069.0" y="876.0" curvePoint="false"/>
+ <arcpath id="005" x="1075.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6335.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="6332.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="6298.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="6295.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="6231.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="6228.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="6194.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="6191.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="583.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="583.0" y="1206.0" curvePoint="false"/>
  <arcpath id="002" x="565.0" y="1262.0" curvePoint="false"/>
  <arcpath id="003" x="565.0" y="1316.0" curvePoint="false"/>
- <arcpath id="004" x="6292.0" y="1372.0" curvePoint="false"/>
- <arcpath id="005" x="6295.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="004" x="6188.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="005" x="6191.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.exit to LeaveGoal.end" source="LeaveGoal.loop.exit" target="LeaveGoal.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6295.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="6295.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="6295.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="6295.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="000" x="6191.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="6191.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="6191.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="6191.0" y="1505.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.exit to GKHasBall" source="LeaveGoal.loop.exit" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6295.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="6292.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="000" x="6191.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="6188.0" y="1372.0" curvePoint="false"/>
  <arcpath id="002" x="565.0" y="1316.0" curvePoint="false"/>
  <arcpath id="003" x="565.0" y="1262.0" curvePoint="false"/>
  <arcpath id="004" x="583.0" y="1206.0" curvePoint="false"/>
  <arcpath id="005" x="583.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.again" source="LeaveGoal.loop" target="LeaveGoal.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6335.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="6338.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="6615.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="6615.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="000" x="6231.0" y="1285.0" curvePoint="false"/>
+ <arcpath id="001" x="6234.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="6511.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="6511.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to LeaveGoal.loop.again" source="NOT_GKHasBall" target="LeaveGoal.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="694.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="694.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="842.7777777777777" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="842.7777777777777" y="1316.0" curvePoint="false"/>
- <arcpath id="004" x="6609.0" y="1372.0" curvePoint="false"/>
- <arcpath id="005" x="6615.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="002" x="1045.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="1045.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="004" x="6505.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="005" x="6511.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.again to LeaveGoal.begin" source="LeaveGoal.loop.again" target="LeaveGoal.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6615.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="6621.0" y="1372.0" curvePoint="false"/>
- <arcpath id="002" x="6862.0" y="1316.0" curvePoint="false"/>
- <arcpath id="003" x="6862.0" y="1262.0" curvePoint="false"/>
- <arcpath id="004" x="6862.0" y="1206.0" curvePoint="false"/>
- <arcpath id="005" x="6862.0" y="1152.0" curvePoint="false"/>
- <arcpath id="006" x="6862.0" y="1096.0" curvePoint="false"/>
- <arcpath id="007" x="6862.0" y="1042.0" curvePoint="false"/>
- <arcpath id="008" x="6862.0" y="986.0" curvePoint="false"/>
- <arcpath id="009" x="6862.0" y="932.0" curvePoint="false"/>
- <arcpath id="010" x="6862.0" y="876.0" curvePoint="false"/>
- <arcpath id="011" x="6862.0" y="822.0" curvePoint="false"/>
- <arcpath id="012" x="6862.0" y="766.0" curvePoint="false"/>
- <arcpath id="013" x="6862.0" y="712.0" curvePoint="false"/>
- <arcpath id="014" x="6862.0" y="656.0" curvePoint="false"/>
- <arcpath id="015" x="6862.0" y="602.0" curvePoint="false"/>
- <arcpath id="016" x="6862.0" y="546.0" curvePoint="false"/>
- <arcpath id="017" x="6862.0" y="492.0" curvePoint="false"/>
- <arcpath id="018" x="6862.0" y="436.0" curvePoint="false"/>
- <arcpath id="019" x="6862.0" y="382.0" curvePoint="false"/>
- <arcpath id="020" x="6862.0" y="326.0" curvePoint="false"/>
- <arcpath id="021" x="6862.0" y="272.0" curvePoint="false"/>
- <arcpath id="022" x="6862.0" y="216.0" curvePoint="false"/>
- <arcpath id="023" x="6862.0" y="162.0" curvePoint="false"/>
- <arcpath id="024" x="6021.0" y="106.0" curvePoint="false"/>
- <arcpath id="025" x="6015.0" y="75.0" curvePoint="false"/>
+ <arcpath id="000" x="6511.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="6517.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="002" x="6758.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="003" x="6758.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="004" x="6758.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="005" x="6758.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="006" x="6758.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="007" x="6758.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="008" x="6758.0" y="986.0" curvePoint="false"/>
+ <arcpath id="009" x="6758.0" y="932.0" curvePoint="false"/>
+ <arcpath id="010" x="6758.0" y="876.0" curvePoint="false"/>
+ <arcpath id="011" x="6758.0" y="822.0" curvePoint="false"/>
+ <arcpath id="012" x="6758.0" y="766.0" curvePoint="false"/>
+ <arcpath id="013" x="6758.0" y="712.0" curvePoint="false"/>
+ <arcpath id="014" x="6758.0" y="656.0" curvePoint="false"/>
+ <arcpath id="015" x="6758.0" y="602.0" curvePoint="false"/>
+ <arcpath id="016" x="6758.0" y="546.0" curvePoint="false"/>
+ <arcpath id="017" x="6758.0" y="492.0" curvePoint="false"/>
+ <arcpath id="018" x="6758.0" y="436.0" curvePoint="false"/>
+ <arcpath id="019" x="6758.0" y="382.0" curvePoint="false"/>
+ <arcpath id="020" x="6758.0" y="326.0" curvePoint="false"/>
+ <arcpath id="021" x="6758.0" y="272.0" curvePoint="false"/>
+ <arcpath id="022" x="6758.0" y="216.0" curvePoint="false"/>
+ <arcpath id="023" x="6758.0" y="162.0" curvePoint="false"/>
+ <arcpath id="024" x="5917.0" y="106.0" curvePoint="false"/>
+ <arcpath id="025" x="5911.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop.again to NOT_GKHasBall" source="LeaveGoal.loop.again" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6615.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="6609.0" y="1372.0" curvePoint="false"/>
- <arcpath id="002" x="842.7777777777777" y="1316.0" curvePoint="false"/>
- <arcpath id="003" x="842.7777777777777" y="1262.0" curvePoint="false"/>
+ <arcpath id="000" x="6511.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="6505.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="002" x="1045.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="003" x="1045.0" y="1262.0" curvePoint="false"/>
  <arcpath id="004" x="694.0" y="1206.0" curvePoint="false"/>
  <arcpath id="005" x="694.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.end to LeaveGoal.finish" source="LeaveGoal.end" target="LeaveGoal.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="6295.0" y="1505.0" curvePoint="false"/>
- <arcpath id="001" x="6295.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="5698.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="5695.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="6191.0" y="1505.0" curvePoint="false"/>
+ <arcpath id="001" x="6191.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="5594.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="5591.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="task.LeaveGoal to LeaveGoal.finish" source="task.LeaveGoal" target="LeaveGoal.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5695.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="5695.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="5677.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="5677.0" y="216.0" curvePoint="false"/>
- <arcpath id="004" x="5677.0" y="272.0" curvePoint="false"/>
- <arcpath id="005" x="5677.0" y="326.0" curvePoint="false"/>
- <arcpath id="006" x="5677.0" y="382.0" curvePoint="false"/>
- <arcpath id="007" x="5677.0" y="436.0" curvePoint="false"/>
- <arcpath id="008" x="5677.0" y="492.0" curvePoint="false"/>
- <arcpath id="009" x="5677.0" y="546.0" curvePoint="false"/>
- <arcpath id="010" x="5677.0" y="602.0" curvePoint="false"/>
- <arcpath id="011" x="5677.0" y="656.0" curvePoint="false"/>
- <arcpath id="012" x="5677.0" y="712.0" curvePoint="false"/>
- <arcpath id="013" x="5677.0" y="766.0" curvePoint="false"/>
- <arcpath id="014" x="5677.0" y="822.0" curvePoint="false"/>
- <arcpath id="015" x="5677.0" y="876.0" curvePoint="false"/>
- <arcpath id="016" x="5677.0" y="932.0" curvePoint="false"/>
- <arcpath id="017" x="5677.0" y="986.0" curvePoint="false"/>
- <arcpath id="018" x="5677.0" y="1042.0" curvePoint="false"/>
- <arcpath id="019" x="5677.0" y="1096.0" curvePoint="false"/>
- <arcpath id="020" x="5677.0" y="1152.0" curvePoint="false"/>
- <arcpath id="021" x="5677.0" y="1206.0" curvePoint="false"/>
- <arcpath id="022" x="5677.0" y="1262.0" curvePoint="false"/>
- <arcpath id="023" x="5677.0" y="1316.0" curvePoint="false"/>
- <arcpath id="024" x="5677.0" y="1372.0" curvePoint="false"/>
- <arcpath id="025" x="5677.0" y="1426.0" curvePoint="false"/>
- <arcpath id="026" x="5677.0" y="1482.0" curvePoint="false"/>
- <arcpath id="027" x="5677.0" y="1536.0" curvePoint="false"/>
- <arcpath id="028" x="5692.0" y="1592.0" curvePoint="false"/>
- <arcpath id="029" x="5695.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="000" x="5591.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="5591.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="5573.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="5573.0" y="216.0" curvePoint="false"/>
+ <arcpath id="004" x="5573.0" y="272.0" curvePoint="false"/>
+ <arcpath id="005" x="5573.0" y="326.0" curvePoint="false"/>
+ <arcpath id="006" x="5573.0" y="382.0" curvePoint="false"/>
+ <arcpath id="007" x="5573.0" y="436.0" curvePoint="false"/>
+ <arcpath id="008" x="5573.0" y="492.0" curvePoint="false"/>
+ <arcpath id="009" x="5573.0" y="546.0" curvePoint="false"/>
+ <arcpath id="010" x="5573.0" y="602.0" curvePoint="false"/>
+ <arcpath id="011" x="5573.0" y="656.0" curvePoint="false"/>
+ <arcpath id="012" x="5573.0" y="712.0" curvePoint="false"/>
+ <arcpath id="013" x="5573.0" y="766.0" curvePoint="false"/>
+ <arcpath id="014" x="5573.0" y="822.0" curvePoint="false"/>
+ <arcpath id="015" x="5573.0" y="876.0" curvePoint="false"/>
+ <arcpath id="016" x="5573.0" y="932.0" curvePoint="false"/>
+ <arcpath id="017" x="5573.0" y="986.0" curvePoint="false"/>
+ <arcpath id="018" x="5573.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="019" x="5573.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="020" x="5573.0" y="1152.0" curvePoint="false"/>
+ <arcpath id="021" x="5573.0" y="1206.0" curvePoint="false"/>
+ <arcpath id="022" x="5573.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="023" x="5573.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="024" x="5573.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="025" x="5573.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="026" x="5573.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="027" x="5573.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="028" x="5588.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="029" x="5591.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.finish to plan.done" source="LeaveGoal.finish" target="plan.done"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5695.0" y="1615.0" curvePoint="false"/>
- <arcpath id="001" x="5695.0" y="1646.0" curvePoint="false"/>
- <arcpath id="002" x="5695.0" y="1702.0" curvePoint="false"/>
- <arcpath id="003" x="5695.0" y="1725.0" curvePoint="false"/>
+ <arcpath id="000" x="5591.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="001" x="5591.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="002" x="5591.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="003" x="5591.0" y="1725.0" curvePoint="false"/>
 </arc>
 </net>
 </pnml>

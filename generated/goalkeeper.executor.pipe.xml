@@ -3,7 +3,7 @@
 <net id="Goalkeeper.executor" type="P/T net">
 <token id="Default" enabled="true" red="0" green="0" blue="0"/>
 <place id="action.CloseTheShotAngle">
- <graphics><position x="3320.0" y="60.0"/></graphics>
+ <graphics><position x="3160.0" y="60.0"/></graphics>
  <name><value>action.CloseTheShotAngle</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -39,7 +39,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.KickBall">
- <graphics><position x="3007.0" y="60.0"/></graphics>
+ <graphics><position x="2847.0" y="60.0"/></graphics>
  <name><value>action.KickBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -57,13 +57,13 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.CatchBall">
- <graphics><position x="3160.0" y="60.0"/></graphics>
+ <graphics><position x="3000.0" y="60.0"/></graphics>
  <name><value>action.CatchBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.DefendOnGoalLine">
- <graphics><position x="3745.0" y="60.0"/></graphics>
+ <graphics><position x="3585.0" y="60.0"/></graphics>
  <name><value>action.DefendOnGoalLine</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -123,7 +123,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Go2HomePosition">
- <graphics><position x="3954.0" y="60.0"/></graphics>
+ <graphics><position x="3794.0" y="60.0"/></graphics>
  <name><value>action.Go2HomePosition</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -135,25 +135,25 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.GoTowardsTheBall">
- <graphics><position x="3536.0" y="60.0"/></graphics>
+ <graphics><position x="3376.0" y="60.0"/></graphics>
  <name><value>action.GoTowardsTheBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.StopGK">
- <graphics><position x="4156.0" y="60.0"/></graphics>
+ <graphics><position x="418.0" y="398.0"/></graphics>
  <name><value>action.StopGK</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKStopped">
- <graphics><position x="2596.0" y="280.0"/></graphics>
+ <graphics><position x="199.0" y="618.0"/></graphics>
  <name><value>predicate.NOT_GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKStopped">
- <graphics><position x="2485.0" y="280.0"/></graphics>
+ <graphics><position x="88.0" y="618.0"/></graphics>
  <name><value>predicate.GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -249,7 +249,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="StopGK.GKStopped">
- <graphics><position x="2767.0" y="170.0"/></graphics>
+ <graphics><position x="68.0" y="508.0"/></graphics>
  <name><value>StopGK.GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>5.0</value></rate>
@@ -258,8 +258,8 @@
  <priority><value>1</value></priority>
 </transition>
 <arc id="action.CloseTheShotAngle to CloseTheShotAngle.GKClose2Ball" source="action.CloseTheShotAngle" target="CloseTheShotAngle.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3335.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3332.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3175.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3172.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="466.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="466.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -278,8 +278,8 @@
 <arc id="CloseTheShotAngle.GKClose2Ball to action.CloseTheShotAngle" source="CloseTheShotAngle.GKClose2Ball" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="466.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="466.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3332.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3335.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3172.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3175.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.GKClose2Ball to GKSeeBall" source="CloseTheShotAngle.GKClose2Ball" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="466.0" y="185.0" curvePoint="false"/>
@@ -294,8 +294,8 @@
  <arcpath id="003" x="373.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.CloseTheShotAngle to CloseTheShotAngle.BallStopped" source="action.CloseTheShotAngle" target="CloseTheShotAngle.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3335.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3338.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3175.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3178.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="975.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="975.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -314,8 +314,8 @@
 <arc id="CloseTheShotAngle.BallStopped to action.CloseTheShotAngle" source="CloseTheShotAngle.BallStopped" target="action.CloseTheShotAngle"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="975.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="975.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3338.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3335.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3178.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3175.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="CloseTheShotAngle.BallStopped to GKSeeBall" source="CloseTheShotAngle.BallStopped" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="975.0" y="185.0" curvePoint="false"/>
@@ -330,8 +330,8 @@
  <arcpath id="003" x="776.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.KickBall to KickBall.NOT_GKHasBall" source="action.KickBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3022.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3022.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="2862.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="2862.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="83.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="83.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -350,8 +350,8 @@
 <arc id="KickBall.NOT_GKHasBall to action.KickBall" source="KickBall.NOT_GKHasBall" target="action.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="83.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3022.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3022.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="2862.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="2862.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to GKSeeBall" source="KickBall.NOT_GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="185.0" curvePoint="false"/>
@@ -366,8 +366,8 @@
  <arcpath id="003" x="234.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.CatchBall to CatchBall.GKHasBall" source="action.CatchBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3175.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3175.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3015.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3015.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="285.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="285.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -392,8 +392,8 @@
 <arc id="CatchBall.GKHasBall to action.CatchBall" source="CatchBall.GKHasBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="285.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="285.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3175.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3175.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3015.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3015.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKSeeBall" source="CatchBall.GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="285.0" y="185.0" curvePoint="false"/>
@@ -414,8 +414,8 @@
  <arcpath id="003" x="123.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" source="action.DefendOnGoalLine" target="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3760.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3763.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3600.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3603.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="1840.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="1840.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -446,8 +446,8 @@
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal to action.DefendOnGoalLine" source="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1840.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="1840.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3763.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3760.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3603.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3600.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal to GKSeeBall" source="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1840.0" y="185.0" curvePoint="false"/>
@@ -474,8 +474,8 @@
  <arcpath id="003" x="1527.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" source="action.DefendOnGoalLine" target="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3760.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3757.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3600.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3597.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="1470.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="1470.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -506,8 +506,8 @@
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea to action.DefendOnGoalLine" source="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1470.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="1470.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3757.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3760.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3597.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3600.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea to GKSeeBall" source="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1470.0" y="185.0" curvePoint="false"/>
@@ -534,8 +534,8 @@
  <arcpath id="003" x="1207.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.GKInGoal.from_GKInOffGoal" source="action.DefendOnGoalLine" target="DefendOnGoalLine.GKInGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3760.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3769.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3600.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3609.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="2196.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="2196.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -566,8 +566,8 @@
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal to action.DefendOnGoalLine" source="DefendOnGoalLine.GKInGoal.from_GKInOffGoal" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2196.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="2196.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3769.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3760.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3609.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3600.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.GKInGoal.from_GKInOffGoal to GKSeeBall" source="DefendOnGoalLine.GKInGoal.from_GKInOffGoal" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2196.0" y="185.0" curvePoint="false"/>
@@ -594,8 +594,8 @@
  <arcpath id="003" x="2347.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.DefendOnGoalLine to DefendOnGoalLine.BallStopped" source="action.DefendOnGoalLine" target="DefendOnGoalLine.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3760.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3751.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3600.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3591.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="1226.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="1226.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -620,8 +620,8 @@
 <arc id="DefendOnGoalLine.BallStopped to action.DefendOnGoalLine" source="DefendOnGoalLine.BallStopped" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1226.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="1226.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3751.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3760.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3591.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3600.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="DefendOnGoalLine.BallStopped to GKSeeBall" source="DefendOnGoalLine.BallStopped" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1226.0" y="185.0" curvePoint="false"/>
@@ -642,8 +642,8 @@
  <arcpath id="003" x="776.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.Go2HomePosition to Go2HomePosition.GKInPosition" source="action.Go2HomePosition" target="Go2HomePosition.GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3969.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3969.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3809.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3809.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="2538.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="2538.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -656,8 +656,8 @@
 <arc id="Go2HomePosition.GKInPosition to action.Go2HomePosition" source="Go2HomePosition.GKInPosition" target="action.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2538.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="2538.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3969.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3969.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3809.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3809.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="Go2HomePosition.GKInPosition to GKInPosition" source="Go2HomePosition.GKInPosition" target="GKInPosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2538.0" y="185.0" curvePoint="false"/>
@@ -666,8 +666,8 @@
  <arcpath id="003" x="1930.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.GoTowardsTheBall to GoTowardsTheBall.GKClose2Ball" source="action.GoTowardsTheBall" target="GoTowardsTheBall.GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="3551.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="3551.0" y="106.0" curvePoint="false"/>
+ <arcpath id="000" x="3391.0" y="75.0" curvePoint="false"/>
+ <arcpath id="001" x="3391.0" y="106.0" curvePoint="false"/>
  <arcpath id="002" x="724.0" y="162.0" curvePoint="false"/>
  <arcpath id="003" x="724.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -686,8 +686,8 @@
 <arc id="GoTowardsTheBall.GKClose2Ball to action.GoTowardsTheBall" source="GoTowardsTheBall.GKClose2Ball" target="action.GoTowardsTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="724.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="724.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="3551.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="3551.0" y="75.0" curvePoint="false"/>
+ <arcpath id="002" x="3391.0" y="106.0" curvePoint="false"/>
+ <arcpath id="003" x="3391.0" y="75.0" curvePoint="false"/>
 </arc>
 <arc id="GoTowardsTheBall.GKClose2Ball to GKSeeBall" source="GoTowardsTheBall.GKClose2Ball" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="724.0" y="185.0" curvePoint="false"/>
@@ -702,28 +702,28 @@
  <arcpath id="003" x="373.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.StopGK to StopGK.GKStopped" source="action.StopGK" target="StopGK.GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="4171.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="4171.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="2782.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="2782.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="433.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="433.0" y="444.0" curvePoint="false"/>
+ <arcpath id="002" x="83.0" y="500.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKStopped to StopGK.GKStopped" source="NOT_GKStopped" target="StopGK.GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2611.0" y="295.0" curvePoint="false"/>
- <arcpath id="001" x="2611.0" y="272.0" curvePoint="false"/>
- <arcpath id="002" x="2785.0" y="216.0" curvePoint="false"/>
- <arcpath id="003" x="2782.0" y="185.0" curvePoint="false"/>
+ <arcpath id="000" x="214.0" y="633.0" curvePoint="false"/>
+ <arcpath id="001" x="214.0" y="610.0" curvePoint="false"/>
+ <arcpath id="002" x="86.0" y="554.0" curvePoint="false"/>
+ <arcpath id="003" x="83.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="StopGK.GKStopped to action.StopGK" source="StopGK.GKStopped" target="action.StopGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2782.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="2782.0" y="162.0" curvePoint="false"/>
- <arcpath id="002" x="4171.0" y="106.0" curvePoint="false"/>
- <arcpath id="003" x="4171.0" y="75.0" curvePoint="false"/>
+ <arcpath id="000" x="83.0" y="523.0" curvePoint="false"/>
+ <arcpath id="001" x="83.0" y="500.0" curvePoint="false"/>
+ <arcpath id="002" x="433.0" y="444.0" curvePoint="false"/>
+ <arcpath id="003" x="433.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="StopGK.GKStopped to GKStopped" source="StopGK.GKStopped" target="GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="2782.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="2779.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="2500.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="2500.0" y="295.0" curvePoint="false"/>
+ <arcpath id="000" x="83.0" y="523.0" curvePoint="false"/>
+ <arcpath id="001" x="80.0" y="554.0" curvePoint="false"/>
+ <arcpath id="002" x="103.0" y="610.0" curvePoint="false"/>
+ <arcpath id="003" x="103.0" y="633.0" curvePoint="false"/>
 </arc>
 </net>
 </pnml>

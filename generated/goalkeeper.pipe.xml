@@ -177,7 +177,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GameStart">
- <graphics><position x="3379.0" y="170.0"/></graphics>
+ <graphics><position x="68.0" y="5788.0"/></graphics>
  <name><value>predicate.NOT_GameStart</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -345,7 +345,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.LeaveOrStay.T0.taken">
- <graphics><position x="15392.0" y="1600.0"/></graphics>
+ <graphics><position x="15382.0" y="1600.0"/></graphics>
  <name><value>BallInterception.LeaveOrStay.T0.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -441,7 +441,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInterception.Go2HomePosition.running">
- <graphics><position x="14915.0" y="1820.0"/></graphics>
+ <graphics><position x="14925.0" y="1820.0"/></graphics>
  <name><value>BallInterception.Go2HomePosition.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -501,7 +501,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKDefend.when.NOT_GKSeeBall.held">
- <graphics><position x="15577.0" y="830.0"/></graphics>
+ <graphics><position x="15587.0" y="830.0"/></graphics>
  <name><value>GKDefend.when.NOT_GKSeeBall.held</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -612,7 +612,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallLeavesPenaltyArea">
- <graphics><position x="5554.0" y="1380.0"/></graphics>
+ <graphics><position x="5544.0" y="1380.0"/></graphics>
  <name><value>BallLeavesPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
@@ -1388,8 +1388,8 @@
 <arc id="NOT_GKHasBall to OpponentAttacks" source="NOT_GKHasBall" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
  <arcpath id="001" x="2728.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="4105.0" y="2856.0" curvePoint="false"/>
- <arcpath id="003" x="4105.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="002" x="4405.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="003" x="4405.0" y="2802.0" curvePoint="false"/>
  <arcpath id="004" x="4836.0" y="2746.0" curvePoint="false"/>
  <arcpath id="005" x="4836.0" y="2715.0" curvePoint="false"/>
 </arc>
@@ -1401,9 +1401,9 @@
 </arc>
 <arc id="BallInOffGoal to OpponentAttacks" source="BallInOffGoal" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5383.0" y="1285.0" curvePoint="false"/>
- <arcpath id="001" x="5386.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="5746.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="5746.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="001" x="5380.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="5145.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="5145.0" y="1426.0" curvePoint="false"/>
  <arcpath id="004" x="5805.0" y="1482.0" curvePoint="false"/>
  <arcpath id="005" x="5805.0" y="1536.0" curvePoint="false"/>
  <arcpath id="006" x="5805.0" y="1592.0" curvePoint="false"/>
@@ -1432,8 +1432,8 @@
 <arc id="OpponentAttacks to NOT_GKHasBall" source="OpponentAttacks" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4836.0" y="2715.0" curvePoint="false"/>
  <arcpath id="001" x="4836.0" y="2746.0" curvePoint="false"/>
- <arcpath id="002" x="4105.0" y="2802.0" curvePoint="false"/>
- <arcpath id="003" x="4105.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="002" x="4405.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="003" x="4405.0" y="2856.0" curvePoint="false"/>
  <arcpath id="004" x="2728.0" y="2912.0" curvePoint="false"/>
  <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
@@ -1468,8 +1468,8 @@
  <arcpath id="021" x="5765.0" y="1592.0" curvePoint="false"/>
  <arcpath id="022" x="5765.0" y="1536.0" curvePoint="false"/>
  <arcpath id="023" x="5765.0" y="1482.0" curvePoint="false"/>
- <arcpath id="024" x="4925.0" y="1426.0" curvePoint="false"/>
- <arcpath id="025" x="4925.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="024" x="5105.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="025" x="5105.0" y="1372.0" curvePoint="false"/>
  <arcpath id="026" x="5522.0" y="1316.0" curvePoint="false"/>
  <arcpath id="027" x="5522.0" y="1285.0" curvePoint="false"/>
 </arc>
@@ -1487,17 +1487,17 @@
 </arc>
 <arc id="NOT_GKHasBall to OpponentShoots" source="NOT_GKHasBall" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2738.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="4645.0" y="2856.0" curvePoint="false"/>
- <arcpath id="003" x="4645.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="001" x="2722.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="002" x="4105.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="003" x="4105.0" y="2802.0" curvePoint="false"/>
  <arcpath id="004" x="4136.0" y="2746.0" curvePoint="false"/>
  <arcpath id="005" x="4136.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallMoving2Goal to OpponentShoots" source="NOT_BallMoving2Goal" target="OpponentShoots"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5756.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="5750.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="5565.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="5565.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="5205.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="5205.0" y="326.0" curvePoint="false"/>
  <arcpath id="004" x="5125.0" y="382.0" curvePoint="false"/>
  <arcpath id="005" x="5125.0" y="436.0" curvePoint="false"/>
  <arcpath id="006" x="5125.0" y="492.0" curvePoint="false"/>
@@ -1560,9 +1560,9 @@
 <arc id="OpponentShoots to NOT_GKHasBall" source="OpponentShoots" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4136.0" y="2715.0" curvePoint="false"/>
  <arcpath id="001" x="4136.0" y="2746.0" curvePoint="false"/>
- <arcpath id="002" x="4645.0" y="2802.0" curvePoint="false"/>
- <arcpath id="003" x="4645.0" y="2856.0" curvePoint="false"/>
- <arcpath id="004" x="2738.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="002" x="4105.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="003" x="4105.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="004" x="2722.0" y="2912.0" curvePoint="false"/>
  <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentShoots to BallMoving2Goal" source="OpponentShoots" target="BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -1612,16 +1612,16 @@
  <arcpath id="043" x="3585.0" y="492.0" curvePoint="false"/>
  <arcpath id="044" x="3585.0" y="436.0" curvePoint="false"/>
  <arcpath id="045" x="3585.0" y="382.0" curvePoint="false"/>
- <arcpath id="046" x="4585.0" y="326.0" curvePoint="false"/>
- <arcpath id="047" x="4585.0" y="272.0" curvePoint="false"/>
+ <arcpath id="046" x="3665.0" y="326.0" curvePoint="false"/>
+ <arcpath id="047" x="3665.0" y="272.0" curvePoint="false"/>
  <arcpath id="048" x="5600.6" y="216.0" curvePoint="false"/>
  <arcpath id="049" x="5603.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallMoving2Goal to BallReachesCloseGoal" source="BallMoving2Goal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5603.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="5610.2" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="6075.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="6075.0" y="326.0" curvePoint="false"/>
+ <arcpath id="001" x="5615.0" y="216.0" curvePoint="false"/>
+ <arcpath id="002" x="6620.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="6620.0" y="326.0" curvePoint="false"/>
  <arcpath id="004" x="6565.0" y="382.0" curvePoint="false"/>
  <arcpath id="005" x="6565.0" y="436.0" curvePoint="false"/>
  <arcpath id="006" x="6565.0" y="492.0" curvePoint="false"/>
@@ -1675,19 +1675,17 @@
 </arc>
 <arc id="NOT_GKHasBall to BallReachesCloseGoal" source="NOT_GKHasBall" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2732.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2732.0" y="2876.0" curvePoint="false"/>
- <arcpath id="003" x="4195.0" y="2876.0" curvePoint="false"/>
- <arcpath id="004" x="4195.0" y="2856.0" curvePoint="false"/>
- <arcpath id="005" x="4195.0" y="2802.0" curvePoint="false"/>
- <arcpath id="006" x="5706.0" y="2746.0" curvePoint="false"/>
- <arcpath id="007" x="5706.0" y="2715.0" curvePoint="false"/>
+ <arcpath id="001" x="2738.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="002" x="4645.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="003" x="4645.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="004" x="5706.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="005" x="5706.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInCloseGoal to BallReachesCloseGoal" source="NOT_BallInCloseGoal" target="BallReachesCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4756.0" y="1285.0" curvePoint="false"/>
  <arcpath id="001" x="4762.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="6315.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="6315.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="6585.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="6585.0" y="1426.0" curvePoint="false"/>
  <arcpath id="004" x="6585.0" y="1482.0" curvePoint="false"/>
  <arcpath id="005" x="6585.0" y="1536.0" curvePoint="false"/>
  <arcpath id="006" x="6585.0" y="1592.0" curvePoint="false"/>
@@ -1764,9 +1762,9 @@
  <arcpath id="041" x="6565.0" y="492.0" curvePoint="false"/>
  <arcpath id="042" x="6565.0" y="436.0" curvePoint="false"/>
  <arcpath id="043" x="6565.0" y="382.0" curvePoint="false"/>
- <arcpath id="044" x="6075.0" y="326.0" curvePoint="false"/>
- <arcpath id="045" x="6075.0" y="272.0" curvePoint="false"/>
- <arcpath id="046" x="5610.2" y="216.0" curvePoint="false"/>
+ <arcpath id="044" x="6620.0" y="326.0" curvePoint="false"/>
+ <arcpath id="045" x="6620.0" y="272.0" curvePoint="false"/>
+ <arcpath id="046" x="5615.0" y="216.0" curvePoint="false"/>
  <arcpath id="047" x="5603.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to NOT_BallStopped" source="BallReachesCloseGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -1778,12 +1776,10 @@
 <arc id="BallReachesCloseGoal to NOT_GKHasBall" source="BallReachesCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5706.0" y="2715.0" curvePoint="false"/>
  <arcpath id="001" x="5706.0" y="2746.0" curvePoint="false"/>
- <arcpath id="002" x="4195.0" y="2802.0" curvePoint="false"/>
- <arcpath id="003" x="4195.0" y="2856.0" curvePoint="false"/>
- <arcpath id="004" x="4195.0" y="2876.0" curvePoint="false"/>
- <arcpath id="005" x="2732.0" y="2876.0" curvePoint="false"/>
- <arcpath id="006" x="2732.0" y="2912.0" curvePoint="false"/>
- <arcpath id="007" x="2734.0" y="2935.0" curvePoint="false"/>
+ <arcpath id="002" x="4645.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="003" x="4645.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="004" x="2738.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="BallReachesCloseGoal to BallInCloseGoal" source="BallReachesCloseGoal" target="BallInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5706.0" y="2715.0" curvePoint="false"/>
@@ -1810,8 +1806,8 @@
  <arcpath id="021" x="6625.0" y="1592.0" curvePoint="false"/>
  <arcpath id="022" x="6625.0" y="1536.0" curvePoint="false"/>
  <arcpath id="023" x="6625.0" y="1482.0" curvePoint="false"/>
- <arcpath id="024" x="5756.0" y="1426.0" curvePoint="false"/>
- <arcpath id="025" x="5756.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="024" x="6625.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="025" x="6625.0" y="1372.0" curvePoint="false"/>
  <arcpath id="026" x="4615.0" y="1316.0" curvePoint="false"/>
  <arcpath id="027" x="4603.0" y="1285.0" curvePoint="false"/>
 </arc>
@@ -1824,8 +1820,8 @@
 <arc id="BallMoving2Goal to BallEntersGoal" source="BallMoving2Goal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5603.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="5605.4" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="5515.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="5515.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="5445.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="5445.0" y="326.0" curvePoint="false"/>
  <arcpath id="004" x="5445.0" y="382.0" curvePoint="false"/>
  <arcpath id="005" x="5445.0" y="436.0" curvePoint="false"/>
  <arcpath id="006" x="5445.0" y="492.0" curvePoint="false"/>
@@ -1868,50 +1864,48 @@
  <arcpath id="017" x="5945.0" y="1702.0" curvePoint="false"/>
  <arcpath id="018" x="5945.0" y="1646.0" curvePoint="false"/>
  <arcpath id="019" x="5945.0" y="1592.0" curvePoint="false"/>
- <arcpath id="020" x="5335.0" y="1536.0" curvePoint="false"/>
- <arcpath id="021" x="5335.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="020" x="5945.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="021" x="5945.0" y="1482.0" curvePoint="false"/>
  <arcpath id="022" x="4746.0" y="1426.0" curvePoint="false"/>
  <arcpath id="023" x="4743.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallEntersGoal" source="NOT_GKHasBall" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2730.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2730.0" y="2872.0" curvePoint="false"/>
- <arcpath id="003" x="4185.0" y="2872.0" curvePoint="false"/>
- <arcpath id="004" x="4185.0" y="2856.0" curvePoint="false"/>
- <arcpath id="005" x="4185.0" y="2802.0" curvePoint="false"/>
- <arcpath id="006" x="4627.0" y="2746.0" curvePoint="false"/>
- <arcpath id="007" x="4627.0" y="2692.0" curvePoint="false"/>
- <arcpath id="008" x="5123.0" y="2636.0" curvePoint="false"/>
- <arcpath id="009" x="5123.0" y="2582.0" curvePoint="false"/>
- <arcpath id="010" x="5305.0" y="2526.0" curvePoint="false"/>
- <arcpath id="011" x="5305.0" y="2472.0" curvePoint="false"/>
- <arcpath id="012" x="5305.0" y="2416.0" curvePoint="false"/>
- <arcpath id="013" x="5305.0" y="2362.0" curvePoint="false"/>
- <arcpath id="014" x="5305.0" y="2306.0" curvePoint="false"/>
- <arcpath id="015" x="5305.0" y="2252.0" curvePoint="false"/>
- <arcpath id="016" x="5305.0" y="2196.0" curvePoint="false"/>
- <arcpath id="017" x="5305.0" y="2142.0" curvePoint="false"/>
- <arcpath id="018" x="5305.0" y="2086.0" curvePoint="false"/>
- <arcpath id="019" x="5305.0" y="2032.0" curvePoint="false"/>
- <arcpath id="020" x="5305.0" y="1976.0" curvePoint="false"/>
- <arcpath id="021" x="5305.0" y="1922.0" curvePoint="false"/>
- <arcpath id="022" x="5305.0" y="1866.0" curvePoint="false"/>
- <arcpath id="023" x="5305.0" y="1812.0" curvePoint="false"/>
- <arcpath id="024" x="5305.0" y="1756.0" curvePoint="false"/>
- <arcpath id="025" x="5305.0" y="1702.0" curvePoint="false"/>
- <arcpath id="026" x="5305.0" y="1646.0" curvePoint="false"/>
- <arcpath id="027" x="5305.0" y="1592.0" curvePoint="false"/>
- <arcpath id="028" x="5015.0" y="1536.0" curvePoint="false"/>
- <arcpath id="029" x="5015.0" y="1482.0" curvePoint="false"/>
- <arcpath id="030" x="4740.0" y="1426.0" curvePoint="false"/>
- <arcpath id="031" x="4743.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="2724.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="002" x="4185.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="003" x="4185.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="004" x="4627.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="005" x="4627.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="006" x="5123.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="007" x="5123.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="008" x="5305.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="009" x="5305.0" y="2472.0" curvePoint="false"/>
+ <arcpath id="010" x="5305.0" y="2416.0" curvePoint="false"/>
+ <arcpath id="011" x="5305.0" y="2362.0" curvePoint="false"/>
+ <arcpath id="012" x="5305.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="013" x="5305.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="014" x="5305.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="015" x="5305.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="016" x="5305.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="017" x="5305.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="018" x="5305.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="019" x="5305.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="020" x="5305.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="021" x="5305.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="022" x="5305.0" y="1756.0" curvePoint="false"/>
+ <arcpath id="023" x="5305.0" y="1702.0" curvePoint="false"/>
+ <arcpath id="024" x="5305.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="025" x="5305.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="026" x="5305.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="027" x="5305.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="028" x="4740.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="029" x="4743.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInGoal to BallEntersGoal" source="NOT_BallInGoal" target="BallEntersGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="6221.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="6221.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="5765.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="5765.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="5485.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="5485.0" y="326.0" curvePoint="false"/>
  <arcpath id="004" x="5485.0" y="382.0" curvePoint="false"/>
  <arcpath id="005" x="5485.0" y="436.0" curvePoint="false"/>
  <arcpath id="006" x="5485.0" y="492.0" curvePoint="false"/>
@@ -1960,16 +1954,16 @@
  <arcpath id="017" x="5445.0" y="492.0" curvePoint="false"/>
  <arcpath id="018" x="5445.0" y="436.0" curvePoint="false"/>
  <arcpath id="019" x="5445.0" y="382.0" curvePoint="false"/>
- <arcpath id="020" x="5515.0" y="326.0" curvePoint="false"/>
- <arcpath id="021" x="5515.0" y="272.0" curvePoint="false"/>
+ <arcpath id="020" x="5445.0" y="326.0" curvePoint="false"/>
+ <arcpath id="021" x="5445.0" y="272.0" curvePoint="false"/>
  <arcpath id="022" x="5605.4" y="216.0" curvePoint="false"/>
  <arcpath id="023" x="5603.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallEntersGoal to NOT_BallStopped" source="BallEntersGoal" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4743.0" y="1395.0" curvePoint="false"/>
  <arcpath id="001" x="4746.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="5335.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="5335.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="5945.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="5945.0" y="1536.0" curvePoint="false"/>
  <arcpath id="004" x="5945.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="5945.0" y="1646.0" curvePoint="false"/>
  <arcpath id="006" x="5945.0" y="1702.0" curvePoint="false"/>
@@ -1994,8 +1988,8 @@
 <arc id="BallEntersGoal to NOT_GKHasBall" source="BallEntersGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4743.0" y="1395.0" curvePoint="false"/>
  <arcpath id="001" x="4740.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="5015.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="5015.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="5305.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="5305.0" y="1536.0" curvePoint="false"/>
  <arcpath id="004" x="5305.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="5305.0" y="1646.0" curvePoint="false"/>
  <arcpath id="006" x="5305.0" y="1702.0" curvePoint="false"/>
@@ -2020,10 +2014,8 @@
  <arcpath id="025" x="4627.0" y="2746.0" curvePoint="false"/>
  <arcpath id="026" x="4185.0" y="2802.0" curvePoint="false"/>
  <arcpath id="027" x="4185.0" y="2856.0" curvePoint="false"/>
- <arcpath id="028" x="4185.0" y="2872.0" curvePoint="false"/>
- <arcpath id="029" x="2730.0" y="2872.0" curvePoint="false"/>
- <arcpath id="030" x="2730.0" y="2912.0" curvePoint="false"/>
- <arcpath id="031" x="2734.0" y="2935.0" curvePoint="false"/>
+ <arcpath id="028" x="2724.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="029" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="BallEntersGoal to BallInGoal" source="BallEntersGoal" target="BallInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4743.0" y="1395.0" curvePoint="false"/>
@@ -2046,8 +2038,8 @@
  <arcpath id="017" x="5525.0" y="492.0" curvePoint="false"/>
  <arcpath id="018" x="5525.0" y="436.0" curvePoint="false"/>
  <arcpath id="019" x="5525.0" y="382.0" curvePoint="false"/>
- <arcpath id="020" x="5805.0" y="326.0" curvePoint="false"/>
- <arcpath id="021" x="5805.0" y="272.0" curvePoint="false"/>
+ <arcpath id="020" x="5525.0" y="326.0" curvePoint="false"/>
+ <arcpath id="021" x="5525.0" y="272.0" curvePoint="false"/>
  <arcpath id="022" x="6103.0" y="216.0" curvePoint="false"/>
  <arcpath id="023" x="6103.0" y="185.0" curvePoint="false"/>
 </arc>
@@ -2060,8 +2052,8 @@
 <arc id="NOT_BallMoving2Goal to BallClearedFromCloseGoal" source="NOT_BallMoving2Goal" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5756.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="5756.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="5955.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="5955.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="5905.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="5905.0" y="326.0" curvePoint="false"/>
  <arcpath id="004" x="5905.0" y="382.0" curvePoint="false"/>
  <arcpath id="005" x="5905.0" y="436.0" curvePoint="false"/>
  <arcpath id="006" x="5905.0" y="492.0" curvePoint="false"/>
@@ -2085,7 +2077,7 @@
 </arc>
 <arc id="NOT_GKHasBall to BallClearedFromCloseGoal" source="NOT_GKHasBall" target="BallClearedFromCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2734.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="001" x="2730.0" y="2912.0" curvePoint="false"/>
  <arcpath id="002" x="4445.0" y="2856.0" curvePoint="false"/>
  <arcpath id="003" x="4445.0" y="2802.0" curvePoint="false"/>
  <arcpath id="004" x="4971.0" y="2746.0" curvePoint="false"/>
@@ -2110,8 +2102,8 @@
  <arcpath id="023" x="6185.0" y="1702.0" curvePoint="false"/>
  <arcpath id="024" x="6185.0" y="1646.0" curvePoint="false"/>
  <arcpath id="025" x="6185.0" y="1592.0" curvePoint="false"/>
- <arcpath id="026" x="5755.0" y="1536.0" curvePoint="false"/>
- <arcpath id="027" x="5755.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="026" x="6185.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="027" x="6185.0" y="1482.0" curvePoint="false"/>
  <arcpath id="028" x="5343.0" y="1426.0" curvePoint="false"/>
  <arcpath id="029" x="5343.0" y="1395.0" curvePoint="false"/>
 </arc>
@@ -2136,8 +2128,8 @@
  <arcpath id="017" x="6325.0" y="1702.0" curvePoint="false"/>
  <arcpath id="018" x="6325.0" y="1646.0" curvePoint="false"/>
  <arcpath id="019" x="6325.0" y="1592.0" curvePoint="false"/>
- <arcpath id="020" x="5825.0" y="1536.0" curvePoint="false"/>
- <arcpath id="021" x="5825.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="020" x="6325.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="021" x="6325.0" y="1482.0" curvePoint="false"/>
  <arcpath id="022" x="5349.0" y="1426.0" curvePoint="false"/>
  <arcpath id="023" x="5343.0" y="1395.0" curvePoint="false"/>
 </arc>
@@ -2168,16 +2160,16 @@
  <arcpath id="017" x="5905.0" y="492.0" curvePoint="false"/>
  <arcpath id="018" x="5905.0" y="436.0" curvePoint="false"/>
  <arcpath id="019" x="5905.0" y="382.0" curvePoint="false"/>
- <arcpath id="020" x="5955.0" y="326.0" curvePoint="false"/>
- <arcpath id="021" x="5955.0" y="272.0" curvePoint="false"/>
+ <arcpath id="020" x="5905.0" y="326.0" curvePoint="false"/>
+ <arcpath id="021" x="5905.0" y="272.0" curvePoint="false"/>
  <arcpath id="022" x="5756.0" y="216.0" curvePoint="false"/>
  <arcpath id="023" x="5756.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallClearedFromCloseGoal to NOT_GKHasBall" source="BallClearedFromCloseGoal" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5343.0" y="1395.0" curvePoint="false"/>
  <arcpath id="001" x="5343.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="5755.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="5755.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="6185.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="6185.0" y="1536.0" curvePoint="false"/>
  <arcpath id="004" x="6185.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="6185.0" y="1646.0" curvePoint="false"/>
  <arcpath id="006" x="6185.0" y="1702.0" curvePoint="false"/>
@@ -2202,14 +2194,14 @@
  <arcpath id="025" x="4971.0" y="2746.0" curvePoint="false"/>
  <arcpath id="026" x="4445.0" y="2802.0" curvePoint="false"/>
  <arcpath id="027" x="4445.0" y="2856.0" curvePoint="false"/>
- <arcpath id="028" x="2734.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="028" x="2730.0" y="2912.0" curvePoint="false"/>
  <arcpath id="029" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="BallClearedFromCloseGoal to BallInPenaltyArea" source="BallClearedFromCloseGoal" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5343.0" y="1395.0" curvePoint="false"/>
  <arcpath id="001" x="5337.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="4975.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="4975.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="002" x="4625.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="4625.0" y="1536.0" curvePoint="false"/>
  <arcpath id="004" x="4625.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="4625.0" y="1646.0" curvePoint="false"/>
  <arcpath id="006" x="4625.0" y="1702.0" curvePoint="false"/>
@@ -2240,8 +2232,8 @@
 <arc id="NOT_BallMoving2Goal to BallLeavesPenaltyArea" source="NOT_BallMoving2Goal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5756.0" y="185.0" curvePoint="false"/>
  <arcpath id="001" x="5762.0" y="216.0" curvePoint="false"/>
- <arcpath id="002" x="6045.0" y="272.0" curvePoint="false"/>
- <arcpath id="003" x="6045.0" y="326.0" curvePoint="false"/>
+ <arcpath id="002" x="6085.0" y="272.0" curvePoint="false"/>
+ <arcpath id="003" x="6085.0" y="326.0" curvePoint="false"/>
  <arcpath id="004" x="6085.0" y="382.0" curvePoint="false"/>
  <arcpath id="005" x="6085.0" y="436.0" curvePoint="false"/>
  <arcpath id="006" x="6085.0" y="492.0" curvePoint="false"/>
@@ -2260,12 +2252,12 @@
  <arcpath id="019" x="6085.0" y="1206.0" curvePoint="false"/>
  <arcpath id="020" x="6085.0" y="1262.0" curvePoint="false"/>
  <arcpath id="021" x="6085.0" y="1316.0" curvePoint="false"/>
- <arcpath id="022" x="5575.0" y="1372.0" curvePoint="false"/>
- <arcpath id="023" x="5569.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="022" x="5565.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="023" x="5559.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to BallLeavesPenaltyArea" source="NOT_GKHasBall" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2736.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="001" x="2734.0" y="2912.0" curvePoint="false"/>
  <arcpath id="002" x="4565.0" y="2856.0" curvePoint="false"/>
  <arcpath id="003" x="4565.0" y="2802.0" curvePoint="false"/>
  <arcpath id="004" x="5504.0" y="2746.0" curvePoint="false"/>
@@ -2290,16 +2282,16 @@
  <arcpath id="023" x="6465.0" y="1702.0" curvePoint="false"/>
  <arcpath id="024" x="6465.0" y="1646.0" curvePoint="false"/>
  <arcpath id="025" x="6465.0" y="1592.0" curvePoint="false"/>
- <arcpath id="026" x="5995.0" y="1536.0" curvePoint="false"/>
- <arcpath id="027" x="5995.0" y="1482.0" curvePoint="false"/>
- <arcpath id="028" x="5575.0" y="1426.0" curvePoint="false"/>
- <arcpath id="029" x="5569.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="026" x="6465.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="027" x="6465.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="028" x="5565.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="029" x="5559.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInOffGoal to BallLeavesPenaltyArea" source="NOT_BallInOffGoal" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5522.0" y="1285.0" curvePoint="false"/>
  <arcpath id="001" x="5528.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="5569.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="5569.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="002" x="5559.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="5559.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to BallLeavesPenaltyArea" source="BallInPenaltyArea" target="BallLeavesPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4779.0" y="2605.0" curvePoint="false"/>
@@ -2322,14 +2314,14 @@
  <arcpath id="017" x="4545.0" y="1702.0" curvePoint="false"/>
  <arcpath id="018" x="4545.0" y="1646.0" curvePoint="false"/>
  <arcpath id="019" x="4545.0" y="1592.0" curvePoint="false"/>
- <arcpath id="020" x="5035.0" y="1536.0" curvePoint="false"/>
- <arcpath id="021" x="5035.0" y="1482.0" curvePoint="false"/>
- <arcpath id="022" x="5563.0" y="1426.0" curvePoint="false"/>
- <arcpath id="023" x="5569.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="020" x="4545.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="021" x="4545.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="022" x="5553.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="023" x="5559.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to NOT_BallMoving2Goal" source="BallLeavesPenaltyArea" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5569.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="5575.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="000" x="5559.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="5565.0" y="1372.0" curvePoint="false"/>
  <arcpath id="002" x="6085.0" y="1316.0" curvePoint="false"/>
  <arcpath id="003" x="6085.0" y="1262.0" curvePoint="false"/>
  <arcpath id="004" x="6085.0" y="1206.0" curvePoint="false"/>
@@ -2348,16 +2340,16 @@
  <arcpath id="017" x="6085.0" y="492.0" curvePoint="false"/>
  <arcpath id="018" x="6085.0" y="436.0" curvePoint="false"/>
  <arcpath id="019" x="6085.0" y="382.0" curvePoint="false"/>
- <arcpath id="020" x="6045.0" y="326.0" curvePoint="false"/>
- <arcpath id="021" x="6045.0" y="272.0" curvePoint="false"/>
+ <arcpath id="020" x="6085.0" y="326.0" curvePoint="false"/>
+ <arcpath id="021" x="6085.0" y="272.0" curvePoint="false"/>
  <arcpath id="022" x="5762.0" y="216.0" curvePoint="false"/>
  <arcpath id="023" x="5756.0" y="185.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to NOT_GKHasBall" source="BallLeavesPenaltyArea" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5569.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="5575.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="5995.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="5995.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="5559.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="5565.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="6465.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="6465.0" y="1536.0" curvePoint="false"/>
  <arcpath id="004" x="6465.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="6465.0" y="1646.0" curvePoint="false"/>
  <arcpath id="006" x="6465.0" y="1702.0" curvePoint="false"/>
@@ -2382,20 +2374,20 @@
  <arcpath id="025" x="5504.0" y="2746.0" curvePoint="false"/>
  <arcpath id="026" x="4565.0" y="2802.0" curvePoint="false"/>
  <arcpath id="027" x="4565.0" y="2856.0" curvePoint="false"/>
- <arcpath id="028" x="2736.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="028" x="2734.0" y="2912.0" curvePoint="false"/>
  <arcpath id="029" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to BallInOffGoal" source="BallLeavesPenaltyArea" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5569.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="5563.0" y="1372.0" curvePoint="false"/>
- <arcpath id="002" x="5380.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="000" x="5559.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="5553.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="002" x="5386.0" y="1316.0" curvePoint="false"/>
  <arcpath id="003" x="5383.0" y="1285.0" curvePoint="false"/>
 </arc>
 <arc id="BallLeavesPenaltyArea to NOT_BallInPenaltyArea" source="BallLeavesPenaltyArea" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="5569.0" y="1395.0" curvePoint="false"/>
- <arcpath id="001" x="5569.0" y="1426.0" curvePoint="false"/>
- <arcpath id="002" x="5945.0" y="1482.0" curvePoint="false"/>
- <arcpath id="003" x="5945.0" y="1536.0" curvePoint="false"/>
+ <arcpath id="000" x="5559.0" y="1395.0" curvePoint="false"/>
+ <arcpath id="001" x="5559.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="6365.0" y="1482.0" curvePoint="false"/>
+ <arcpath id="003" x="6365.0" y="1536.0" curvePoint="false"/>
  <arcpath id="004" x="6365.0" y="1592.0" curvePoint="false"/>
  <arcpath id="005" x="6365.0" y="1646.0" curvePoint="false"/>
  <arcpath id="006" x="6365.0" y="1702.0" curvePoint="false"/>
@@ -2465,7 +2457,7 @@
 </arc>
 <arc id="BallMoving2Goal to BlockedBallLosesSpeed" source="BallMoving2Goal" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5603.0" y="185.0" curvePoint="false"/>
- <arcpath id="001" x="5615.0" y="216.0" curvePoint="false"/>
+ <arcpath id="001" x="5610.2" y="216.0" curvePoint="false"/>
  <arcpath id="002" x="6440.0" y="272.0" curvePoint="false"/>
  <arcpath id="003" x="6443.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -2523,13 +2515,11 @@
 </arc>
 <arc id="NOT_GKHasBall to OpponentRecoversBall" source="NOT_GKHasBall" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2726.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2726.0" y="2868.0" curvePoint="false"/>
- <arcpath id="003" x="3889.0" y="2868.0" curvePoint="false"/>
- <arcpath id="004" x="3889.0" y="2856.0" curvePoint="false"/>
- <arcpath id="005" x="3889.0" y="2802.0" curvePoint="false"/>
- <arcpath id="006" x="4999.0" y="2746.0" curvePoint="false"/>
- <arcpath id="007" x="4999.0" y="2715.0" curvePoint="false"/>
+ <arcpath id="001" x="2732.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="002" x="4485.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="003" x="4485.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="004" x="4999.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="005" x="4999.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="BallStopped to OpponentRecoversBall" source="BallStopped" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5181.0" y="2605.0" curvePoint="false"/>
@@ -2540,12 +2530,10 @@
 <arc id="OpponentRecoversBall to NOT_GKHasBall" source="OpponentRecoversBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4999.0" y="2715.0" curvePoint="false"/>
  <arcpath id="001" x="4999.0" y="2746.0" curvePoint="false"/>
- <arcpath id="002" x="3889.0" y="2802.0" curvePoint="false"/>
- <arcpath id="003" x="3889.0" y="2856.0" curvePoint="false"/>
- <arcpath id="004" x="3889.0" y="2868.0" curvePoint="false"/>
- <arcpath id="005" x="2726.0" y="2868.0" curvePoint="false"/>
- <arcpath id="006" x="2726.0" y="2912.0" curvePoint="false"/>
- <arcpath id="007" x="2734.0" y="2935.0" curvePoint="false"/>
+ <arcpath id="002" x="4485.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="003" x="4485.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="004" x="2732.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="OpponentRecoversBall to NOT_BallStopped" source="OpponentRecoversBall" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4999.0" y="2715.0" curvePoint="false"/>
@@ -2600,8 +2588,8 @@
  <arcpath id="043" x="325.0" y="602.0" curvePoint="false"/>
  <arcpath id="044" x="145.0" y="546.0" curvePoint="false"/>
  <arcpath id="045" x="145.0" y="492.0" curvePoint="false"/>
- <arcpath id="046" x="105.0" y="436.0" curvePoint="false"/>
- <arcpath id="047" x="105.0" y="382.0" curvePoint="false"/>
+ <arcpath id="046" x="145.0" y="436.0" curvePoint="false"/>
+ <arcpath id="047" x="145.0" y="382.0" curvePoint="false"/>
  <arcpath id="048" x="83.0" y="326.0" curvePoint="false"/>
  <arcpath id="049" x="83.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -2614,8 +2602,8 @@
 <arc id="CaughtBallStops to GKHasBall" source="CaughtBallStops" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="83.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="105.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="105.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="145.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="145.0" y="436.0" curvePoint="false"/>
  <arcpath id="004" x="145.0" y="492.0" curvePoint="false"/>
  <arcpath id="005" x="145.0" y="546.0" curvePoint="false"/>
  <arcpath id="006" x="325.0" y="602.0" curvePoint="false"/>
@@ -2823,9 +2811,9 @@
  <arcpath id="000" x="4603.0" y="1285.0" curvePoint="false"/>
  <arcpath id="001" x="4591.0" y="1316.0" curvePoint="false"/>
  <arcpath id="002" x="4591.0" y="1320.0" curvePoint="false"/>
- <arcpath id="003" x="2615.0" y="1320.0" curvePoint="false"/>
- <arcpath id="004" x="2615.0" y="1372.0" curvePoint="false"/>
- <arcpath id="005" x="2615.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="645.0" y="1320.0" curvePoint="false"/>
+ <arcpath id="004" x="645.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="005" x="645.0" y="1426.0" curvePoint="false"/>
  <arcpath id="006" x="645.0" y="1482.0" curvePoint="false"/>
  <arcpath id="007" x="645.0" y="1536.0" curvePoint="false"/>
  <arcpath id="008" x="645.0" y="1592.0" curvePoint="false"/>
@@ -2894,9 +2882,9 @@
  <arcpath id="021" x="645.0" y="1592.0" curvePoint="false"/>
  <arcpath id="022" x="645.0" y="1536.0" curvePoint="false"/>
  <arcpath id="023" x="645.0" y="1482.0" curvePoint="false"/>
- <arcpath id="024" x="2615.0" y="1426.0" curvePoint="false"/>
- <arcpath id="025" x="2615.0" y="1372.0" curvePoint="false"/>
- <arcpath id="026" x="2615.0" y="1320.0" curvePoint="false"/>
+ <arcpath id="024" x="645.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="025" x="645.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="026" x="645.0" y="1320.0" curvePoint="false"/>
  <arcpath id="027" x="4591.0" y="1320.0" curvePoint="false"/>
  <arcpath id="028" x="4591.0" y="1316.0" curvePoint="false"/>
  <arcpath id="029" x="4603.0" y="1285.0" curvePoint="false"/>
@@ -2923,9 +2911,9 @@
  <arcpath id="000" x="4603.0" y="1285.0" curvePoint="false"/>
  <arcpath id="001" x="4595.8" y="1316.0" curvePoint="false"/>
  <arcpath id="002" x="4595.8" y="1324.0" curvePoint="false"/>
- <arcpath id="003" x="2635.0" y="1324.0" curvePoint="false"/>
- <arcpath id="004" x="2635.0" y="1372.0" curvePoint="false"/>
- <arcpath id="005" x="2635.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="003" x="685.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="004" x="685.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="005" x="685.0" y="1426.0" curvePoint="false"/>
  <arcpath id="006" x="685.0" y="1482.0" curvePoint="false"/>
  <arcpath id="007" x="685.0" y="1536.0" curvePoint="false"/>
  <arcpath id="008" x="685.0" y="1592.0" curvePoint="false"/>
@@ -2994,9 +2982,9 @@
  <arcpath id="021" x="685.0" y="1592.0" curvePoint="false"/>
  <arcpath id="022" x="685.0" y="1536.0" curvePoint="false"/>
  <arcpath id="023" x="685.0" y="1482.0" curvePoint="false"/>
- <arcpath id="024" x="2635.0" y="1426.0" curvePoint="false"/>
- <arcpath id="025" x="2635.0" y="1372.0" curvePoint="false"/>
- <arcpath id="026" x="2635.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="024" x="685.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="025" x="685.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="026" x="685.0" y="1324.0" curvePoint="false"/>
  <arcpath id="027" x="4595.8" y="1324.0" curvePoint="false"/>
  <arcpath id="028" x="4595.8" y="1316.0" curvePoint="false"/>
  <arcpath id="029" x="4603.0" y="1285.0" curvePoint="false"/>
@@ -3022,8 +3010,8 @@
 <arc id="BallInCloseGoal to GKFollowsBallToCloseGoal.from_GKInOffGoal" source="BallInCloseGoal" target="GKFollowsBallToCloseGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4603.0" y="1285.0" curvePoint="false"/>
  <arcpath id="001" x="4610.2" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="5541.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="5541.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="6285.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="6285.0" y="1426.0" curvePoint="false"/>
  <arcpath id="004" x="6285.0" y="1482.0" curvePoint="false"/>
  <arcpath id="005" x="6285.0" y="1536.0" curvePoint="false"/>
  <arcpath id="006" x="6285.0" y="1592.0" curvePoint="false"/>
@@ -3092,8 +3080,8 @@
  <arcpath id="021" x="6285.0" y="1592.0" curvePoint="false"/>
  <arcpath id="022" x="6285.0" y="1536.0" curvePoint="false"/>
  <arcpath id="023" x="6285.0" y="1482.0" curvePoint="false"/>
- <arcpath id="024" x="5541.0" y="1426.0" curvePoint="false"/>
- <arcpath id="025" x="5541.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="024" x="6285.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="025" x="6285.0" y="1372.0" curvePoint="false"/>
  <arcpath id="026" x="4610.2" y="1316.0" curvePoint="false"/>
  <arcpath id="027" x="4603.0" y="1285.0" curvePoint="false"/>
 </arc>
@@ -3116,8 +3104,8 @@
  <arcpath id="003" x="3345.0" y="2472.0" curvePoint="false"/>
  <arcpath id="004" x="3265.0" y="2416.0" curvePoint="false"/>
  <arcpath id="005" x="3265.0" y="2362.0" curvePoint="false"/>
- <arcpath id="006" x="3345.0" y="2306.0" curvePoint="false"/>
- <arcpath id="007" x="3345.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="006" x="3425.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="007" x="3425.0" y="2252.0" curvePoint="false"/>
  <arcpath id="008" x="3443.0" y="2196.0" curvePoint="false"/>
  <arcpath id="009" x="3443.0" y="2165.0" curvePoint="false"/>
 </arc>
@@ -3130,8 +3118,8 @@
 <arc id="GKLeavesPosition to NOT_GKInGoal" source="GKLeavesPosition" target="NOT_GKInGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3443.0" y="2165.0" curvePoint="false"/>
  <arcpath id="001" x="3443.0" y="2196.0" curvePoint="false"/>
- <arcpath id="002" x="3345.0" y="2252.0" curvePoint="false"/>
- <arcpath id="003" x="3345.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="002" x="3425.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="003" x="3425.0" y="2306.0" curvePoint="false"/>
  <arcpath id="004" x="3265.0" y="2362.0" curvePoint="false"/>
  <arcpath id="005" x="3265.0" y="2416.0" curvePoint="false"/>
  <arcpath id="006" x="3345.0" y="2472.0" curvePoint="false"/>
@@ -3147,13 +3135,11 @@
 </arc>
 <arc id="NOT_GKHasBall to BallMovesAwayFromGK" source="NOT_GKHasBall" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2724.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2724.0" y="2864.0" curvePoint="false"/>
- <arcpath id="003" x="3879.0" y="2864.0" curvePoint="false"/>
- <arcpath id="004" x="3879.0" y="2856.0" curvePoint="false"/>
- <arcpath id="005" x="3879.0" y="2802.0" curvePoint="false"/>
- <arcpath id="006" x="4655.0" y="2746.0" curvePoint="false"/>
- <arcpath id="007" x="4655.0" y="2715.0" curvePoint="false"/>
+ <arcpath id="001" x="2726.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="002" x="4265.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="003" x="4265.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="004" x="4655.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="005" x="4655.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallStopped to BallMovesAwayFromGK" source="NOT_BallStopped" target="BallMovesAwayFromGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5306.0" y="2605.0" curvePoint="false"/>
@@ -3170,12 +3156,10 @@
 <arc id="BallMovesAwayFromGK to NOT_GKHasBall" source="BallMovesAwayFromGK" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4655.0" y="2715.0" curvePoint="false"/>
  <arcpath id="001" x="4655.0" y="2746.0" curvePoint="false"/>
- <arcpath id="002" x="3879.0" y="2802.0" curvePoint="false"/>
- <arcpath id="003" x="3879.0" y="2856.0" curvePoint="false"/>
- <arcpath id="004" x="3879.0" y="2864.0" curvePoint="false"/>
- <arcpath id="005" x="2724.0" y="2864.0" curvePoint="false"/>
- <arcpath id="006" x="2724.0" y="2912.0" curvePoint="false"/>
- <arcpath id="007" x="2734.0" y="2935.0" curvePoint="false"/>
+ <arcpath id="002" x="4265.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="003" x="4265.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="004" x="2726.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="BallMovesAwayFromGK to NOT_BallStopped" source="BallMovesAwayFromGK" target="NOT_BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4655.0" y="2715.0" curvePoint="false"/>
@@ -3282,8 +3266,8 @@
  <arcpath id="083" x="85.0" y="602.0" curvePoint="false"/>
  <arcpath id="084" x="85.0" y="546.0" curvePoint="false"/>
  <arcpath id="085" x="85.0" y="492.0" curvePoint="false"/>
- <arcpath id="086" x="1495.0" y="436.0" curvePoint="false"/>
- <arcpath id="087" x="1495.0" y="382.0" curvePoint="false"/>
+ <arcpath id="086" x="85.0" y="436.0" curvePoint="false"/>
+ <arcpath id="087" x="85.0" y="382.0" curvePoint="false"/>
  <arcpath id="088" x="2920.0" y="326.0" curvePoint="false"/>
  <arcpath id="089" x="2923.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -3296,8 +3280,8 @@
 <arc id="GKStartsMoving to NOT_GKStopped" source="GKStartsMoving" target="NOT_GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2923.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="2926.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="2975.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="2975.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="3045.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="3045.0" y="436.0" curvePoint="false"/>
  <arcpath id="004" x="3045.0" y="492.0" curvePoint="false"/>
  <arcpath id="005" x="3045.0" y="546.0" curvePoint="false"/>
  <arcpath id="006" x="405.0" y="602.0" curvePoint="false"/>
@@ -3466,8 +3450,8 @@
  <arcpath id="071" x="3205.0" y="602.0" curvePoint="false"/>
  <arcpath id="072" x="3205.0" y="546.0" curvePoint="false"/>
  <arcpath id="073" x="3205.0" y="492.0" curvePoint="false"/>
- <arcpath id="074" x="3255.0" y="436.0" curvePoint="false"/>
- <arcpath id="075" x="3255.0" y="382.0" curvePoint="false"/>
+ <arcpath id="074" x="3205.0" y="436.0" curvePoint="false"/>
+ <arcpath id="075" x="3205.0" y="382.0" curvePoint="false"/>
  <arcpath id="076" x="3320.0" y="326.0" curvePoint="false"/>
  <arcpath id="077" x="3323.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -3480,8 +3464,8 @@
 <arc id="GameEnds to GameOver" source="GameEnds" target="GameOver"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3323.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="3326.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="3275.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="3275.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="3245.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="3245.0" y="436.0" curvePoint="false"/>
  <arcpath id="004" x="3245.0" y="492.0" curvePoint="false"/>
  <arcpath id="005" x="3245.0" y="546.0" curvePoint="false"/>
  <arcpath id="006" x="3245.0" y="602.0" curvePoint="false"/>
@@ -3559,13 +3543,11 @@
 </arc>
 <arc id="NOT_GKHasBall to GKLosesSightOfBall" source="NOT_GKHasBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2722.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2722.0" y="2860.0" curvePoint="false"/>
- <arcpath id="003" x="3869.0" y="2860.0" curvePoint="false"/>
- <arcpath id="004" x="3869.0" y="2856.0" curvePoint="false"/>
- <arcpath id="005" x="3869.0" y="2802.0" curvePoint="false"/>
- <arcpath id="006" x="5532.0" y="2746.0" curvePoint="false"/>
- <arcpath id="007" x="5532.0" y="2715.0" curvePoint="false"/>
+ <arcpath id="001" x="2736.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="002" x="4605.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="003" x="4605.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="004" x="5532.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="005" x="5532.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="GKSeeBall to GKLosesSightOfBall" source="GKSeeBall" target="GKLosesSightOfBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4489.0" y="2605.0" curvePoint="false"/>
@@ -3576,12 +3558,10 @@
 <arc id="GKLosesSightOfBall to NOT_GKHasBall" source="GKLosesSightOfBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5532.0" y="2715.0" curvePoint="false"/>
  <arcpath id="001" x="5532.0" y="2746.0" curvePoint="false"/>
- <arcpath id="002" x="3869.0" y="2802.0" curvePoint="false"/>
- <arcpath id="003" x="3869.0" y="2856.0" curvePoint="false"/>
- <arcpath id="004" x="3869.0" y="2860.0" curvePoint="false"/>
- <arcpath id="005" x="2722.0" y="2860.0" curvePoint="false"/>
- <arcpath id="006" x="2722.0" y="2912.0" curvePoint="false"/>
- <arcpath id="007" x="2734.0" y="2935.0" curvePoint="false"/>
+ <arcpath id="002" x="4605.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="003" x="4605.0" y="2856.0" curvePoint="false"/>
+ <arcpath id="004" x="2736.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="GKLosesSightOfBall to NOT_GKSeeBall" source="GKLosesSightOfBall" target="NOT_GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5532.0" y="2715.0" curvePoint="false"/>
@@ -3682,16 +3662,16 @@
 <arc id="GKSeeBall to KickBall.NOT_GKHasBall" source="GKSeeBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4489.0" y="2605.0" curvePoint="false"/>
  <arcpath id="001" x="4486.0" y="2636.0" curvePoint="false"/>
- <arcpath id="002" x="3285.0" y="2692.0" curvePoint="false"/>
- <arcpath id="003" x="3285.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="002" x="3365.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="003" x="3365.0" y="2746.0" curvePoint="false"/>
  <arcpath id="004" x="9871.0" y="2802.0" curvePoint="false"/>
  <arcpath id="005" x="9874.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="GKHasBall to KickBall.NOT_GKHasBall" source="GKHasBall" target="KickBall.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2623.0" y="2935.0" curvePoint="false"/>
  <arcpath id="001" x="2620.6" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2620.6" y="2888.0" curvePoint="false"/>
- <arcpath id="003" x="9871.0" y="2888.0" curvePoint="false"/>
+ <arcpath id="002" x="2620.6" y="2868.0" curvePoint="false"/>
+ <arcpath id="003" x="9871.0" y="2868.0" curvePoint="false"/>
  <arcpath id="004" x="9871.0" y="2856.0" curvePoint="false"/>
  <arcpath id="005" x="9874.0" y="2825.0" curvePoint="false"/>
 </arc>
@@ -3704,16 +3684,16 @@
 <arc id="KickBall.NOT_GKHasBall to GKSeeBall" source="KickBall.NOT_GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="9874.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="9871.0" y="2802.0" curvePoint="false"/>
- <arcpath id="002" x="3285.0" y="2746.0" curvePoint="false"/>
- <arcpath id="003" x="3285.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="002" x="3365.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="003" x="3365.0" y="2692.0" curvePoint="false"/>
  <arcpath id="004" x="4486.0" y="2636.0" curvePoint="false"/>
  <arcpath id="005" x="4489.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="KickBall.NOT_GKHasBall to NOT_GKHasBall" source="KickBall.NOT_GKHasBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="9874.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="9877.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="9877.0" y="2892.0" curvePoint="false"/>
- <arcpath id="003" x="2742.0" y="2892.0" curvePoint="false"/>
+ <arcpath id="002" x="9877.0" y="2872.0" curvePoint="false"/>
+ <arcpath id="003" x="2742.0" y="2872.0" curvePoint="false"/>
  <arcpath id="004" x="2742.0" y="2912.0" curvePoint="false"/>
  <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
@@ -3726,24 +3706,28 @@
 <arc id="GKSeeBall to CatchBall.GKHasBall" source="GKSeeBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4489.0" y="2605.0" curvePoint="false"/>
  <arcpath id="001" x="4480.0" y="2636.0" curvePoint="false"/>
- <arcpath id="002" x="3151.0" y="2692.0" curvePoint="false"/>
- <arcpath id="003" x="3151.0" y="2746.0" curvePoint="false"/>
- <arcpath id="004" x="9687.0" y="2802.0" curvePoint="false"/>
- <arcpath id="005" x="9693.0" y="2825.0" curvePoint="false"/>
+ <arcpath id="002" x="3285.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="003" x="3285.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="004" x="3285.0" y="2750.0" curvePoint="false"/>
+ <arcpath id="005" x="9687.0" y="2750.0" curvePoint="false"/>
+ <arcpath id="006" x="9687.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="007" x="9693.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="GKClose2Ball to CatchBall.GKHasBall" source="GKClose2Ball" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3961.0" y="2605.0" curvePoint="false"/>
  <arcpath id="001" x="3959.285714285714" y="2636.0" curvePoint="false"/>
- <arcpath id="002" x="3405.0" y="2692.0" curvePoint="false"/>
- <arcpath id="003" x="3405.0" y="2746.0" curvePoint="false"/>
- <arcpath id="004" x="9693.0" y="2802.0" curvePoint="false"/>
- <arcpath id="005" x="9693.0" y="2825.0" curvePoint="false"/>
+ <arcpath id="002" x="3325.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="003" x="3325.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="004" x="3325.0" y="2754.0" curvePoint="false"/>
+ <arcpath id="005" x="9693.0" y="2754.0" curvePoint="false"/>
+ <arcpath id="006" x="9693.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="007" x="9693.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKHasBall to CatchBall.GKHasBall" source="NOT_GKHasBall" target="CatchBall.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
  <arcpath id="001" x="2740.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2740.0" y="2884.0" curvePoint="false"/>
- <arcpath id="003" x="9696.0" y="2884.0" curvePoint="false"/>
+ <arcpath id="002" x="2740.0" y="2864.0" curvePoint="false"/>
+ <arcpath id="003" x="9696.0" y="2864.0" curvePoint="false"/>
  <arcpath id="004" x="9696.0" y="2856.0" curvePoint="false"/>
  <arcpath id="005" x="9693.0" y="2825.0" curvePoint="false"/>
 </arc>
@@ -3756,24 +3740,28 @@
 <arc id="CatchBall.GKHasBall to GKSeeBall" source="CatchBall.GKHasBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="9693.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="9687.0" y="2802.0" curvePoint="false"/>
- <arcpath id="002" x="3151.0" y="2746.0" curvePoint="false"/>
- <arcpath id="003" x="3151.0" y="2692.0" curvePoint="false"/>
- <arcpath id="004" x="4480.0" y="2636.0" curvePoint="false"/>
- <arcpath id="005" x="4489.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="002" x="9687.0" y="2750.0" curvePoint="false"/>
+ <arcpath id="003" x="3285.0" y="2750.0" curvePoint="false"/>
+ <arcpath id="004" x="3285.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="005" x="3285.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="006" x="4480.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="007" x="4489.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKClose2Ball" source="CatchBall.GKHasBall" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="9693.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="9693.0" y="2802.0" curvePoint="false"/>
- <arcpath id="002" x="3405.0" y="2746.0" curvePoint="false"/>
- <arcpath id="003" x="3405.0" y="2692.0" curvePoint="false"/>
- <arcpath id="004" x="3959.285714285714" y="2636.0" curvePoint="false"/>
- <arcpath id="005" x="3961.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="002" x="9693.0" y="2754.0" curvePoint="false"/>
+ <arcpath id="003" x="3325.0" y="2754.0" curvePoint="false"/>
+ <arcpath id="004" x="3325.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="005" x="3325.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="006" x="3959.285714285714" y="2636.0" curvePoint="false"/>
+ <arcpath id="007" x="3961.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="CatchBall.GKHasBall to GKHasBall" source="CatchBall.GKHasBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="9693.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="9690.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="9690.0" y="2880.0" curvePoint="false"/>
- <arcpath id="003" x="2615.8" y="2880.0" curvePoint="false"/>
+ <arcpath id="002" x="9690.0" y="2860.0" curvePoint="false"/>
+ <arcpath id="003" x="2615.8" y="2860.0" curvePoint="false"/>
  <arcpath id="004" x="2615.8" y="2912.0" curvePoint="false"/>
  <arcpath id="005" x="2623.0" y="2935.0" curvePoint="false"/>
 </arc>
@@ -3792,8 +3780,8 @@
 <arc id="GKInPosition to DefendOnGoalLine.GKInGoal.from_GKInCloseGoal" source="GKInPosition" target="DefendOnGoalLine.GKInGoal.from_GKInCloseGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3163.0" y="2055.0" curvePoint="false"/>
  <arcpath id="001" x="3151.0" y="2086.0" curvePoint="false"/>
- <arcpath id="002" x="2995.0" y="2142.0" curvePoint="false"/>
- <arcpath id="003" x="2995.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="002" x="2845.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="003" x="2845.0" y="2196.0" curvePoint="false"/>
  <arcpath id="004" x="2845.0" y="2252.0" curvePoint="false"/>
  <arcpath id="005" x="2845.0" y="2306.0" curvePoint="false"/>
  <arcpath id="006" x="2985.0" y="2362.0" curvePoint="false"/>
@@ -3832,8 +3820,8 @@
  <arcpath id="003" x="2985.0" y="2362.0" curvePoint="false"/>
  <arcpath id="004" x="2845.0" y="2306.0" curvePoint="false"/>
  <arcpath id="005" x="2845.0" y="2252.0" curvePoint="false"/>
- <arcpath id="006" x="2995.0" y="2196.0" curvePoint="false"/>
- <arcpath id="007" x="2995.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="006" x="2845.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="007" x="2845.0" y="2142.0" curvePoint="false"/>
  <arcpath id="008" x="3151.0" y="2086.0" curvePoint="false"/>
  <arcpath id="009" x="3163.0" y="2055.0" curvePoint="false"/>
 </arc>
@@ -3864,8 +3852,8 @@
 <arc id="GKInPosition to DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea" source="GKInPosition" target="DefendOnGoalLine.GKInGoal.from_GKInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3163.0" y="2055.0" curvePoint="false"/>
  <arcpath id="001" x="3163.0" y="2086.0" curvePoint="false"/>
- <arcpath id="002" x="3265.0" y="2142.0" curvePoint="false"/>
- <arcpath id="003" x="3265.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="002" x="3385.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="003" x="3385.0" y="2196.0" curvePoint="false"/>
  <arcpath id="004" x="3385.0" y="2252.0" curvePoint="false"/>
  <arcpath id="005" x="3385.0" y="2306.0" curvePoint="false"/>
  <arcpath id="006" x="3205.0" y="2362.0" curvePoint="false"/>
@@ -3904,8 +3892,8 @@
  <arcpath id="003" x="3205.0" y="2362.0" curvePoint="false"/>
  <arcpath id="004" x="3385.0" y="2306.0" curvePoint="false"/>
  <arcpath id="005" x="3385.0" y="2252.0" curvePoint="false"/>
- <arcpath id="006" x="3265.0" y="2196.0" curvePoint="false"/>
- <arcpath id="007" x="3265.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="006" x="3385.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="007" x="3385.0" y="2142.0" curvePoint="false"/>
  <arcpath id="008" x="3163.0" y="2086.0" curvePoint="false"/>
  <arcpath id="009" x="3163.0" y="2055.0" curvePoint="false"/>
 </arc>
@@ -3936,8 +3924,8 @@
 <arc id="GKInPosition to DefendOnGoalLine.GKInGoal.from_GKInOffGoal" source="GKInPosition" target="DefendOnGoalLine.GKInGoal.from_GKInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3163.0" y="2055.0" curvePoint="false"/>
  <arcpath id="001" x="3157.0" y="2086.0" curvePoint="false"/>
- <arcpath id="002" x="3235.0" y="2142.0" curvePoint="false"/>
- <arcpath id="003" x="3235.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="002" x="3325.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="003" x="3325.0" y="2196.0" curvePoint="false"/>
  <arcpath id="004" x="3325.0" y="2252.0" curvePoint="false"/>
  <arcpath id="005" x="3325.0" y="2306.0" curvePoint="false"/>
  <arcpath id="006" x="3145.0" y="2362.0" curvePoint="false"/>
@@ -3976,8 +3964,8 @@
  <arcpath id="003" x="3145.0" y="2362.0" curvePoint="false"/>
  <arcpath id="004" x="3325.0" y="2306.0" curvePoint="false"/>
  <arcpath id="005" x="3325.0" y="2252.0" curvePoint="false"/>
- <arcpath id="006" x="3235.0" y="2196.0" curvePoint="false"/>
- <arcpath id="007" x="3235.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="006" x="3325.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="007" x="3325.0" y="2142.0" curvePoint="false"/>
  <arcpath id="008" x="3157.0" y="2086.0" curvePoint="false"/>
  <arcpath id="009" x="3163.0" y="2055.0" curvePoint="false"/>
 </arc>
@@ -4008,8 +3996,8 @@
 <arc id="GKInPosition to DefendOnGoalLine.BallStopped" source="GKInPosition" target="DefendOnGoalLine.BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="3163.0" y="2055.0" curvePoint="false"/>
  <arcpath id="001" x="3175.0" y="2086.0" curvePoint="false"/>
- <arcpath id="002" x="4285.0" y="2142.0" curvePoint="false"/>
- <arcpath id="003" x="4285.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="002" x="5425.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="003" x="5425.0" y="2196.0" curvePoint="false"/>
  <arcpath id="004" x="5425.0" y="2252.0" curvePoint="false"/>
  <arcpath id="005" x="5425.0" y="2306.0" curvePoint="false"/>
  <arcpath id="006" x="5425.0" y="2362.0" curvePoint="false"/>
@@ -4042,8 +4030,8 @@
  <arcpath id="003" x="5425.0" y="2362.0" curvePoint="false"/>
  <arcpath id="004" x="5425.0" y="2306.0" curvePoint="false"/>
  <arcpath id="005" x="5425.0" y="2252.0" curvePoint="false"/>
- <arcpath id="006" x="4285.0" y="2196.0" curvePoint="false"/>
- <arcpath id="007" x="4285.0" y="2142.0" curvePoint="false"/>
+ <arcpath id="006" x="5425.0" y="2196.0" curvePoint="false"/>
+ <arcpath id="007" x="5425.0" y="2142.0" curvePoint="false"/>
  <arcpath id="008" x="3175.0" y="2086.0" curvePoint="false"/>
  <arcpath id="009" x="3163.0" y="2055.0" curvePoint="false"/>
 </arc>
@@ -4098,8 +4086,8 @@
  <arcpath id="011" x="10155.0" y="2032.0" curvePoint="false"/>
  <arcpath id="012" x="10155.0" y="1976.0" curvePoint="false"/>
  <arcpath id="013" x="10155.0" y="1922.0" curvePoint="false"/>
- <arcpath id="014" x="9735.0" y="1866.0" curvePoint="false"/>
- <arcpath id="015" x="9735.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="014" x="8915.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="015" x="8915.0" y="1812.0" curvePoint="false"/>
  <arcpath id="016" x="9339.0" y="1756.0" curvePoint="false"/>
  <arcpath id="017" x="9333.0" y="1725.0" curvePoint="false"/>
 </arc>
@@ -4118,8 +4106,8 @@
  <arcpath id="011" x="9055.0" y="2032.0" curvePoint="false"/>
  <arcpath id="012" x="8435.0" y="1976.0" curvePoint="false"/>
  <arcpath id="013" x="8435.0" y="1922.0" curvePoint="false"/>
- <arcpath id="014" x="8875.0" y="1866.0" curvePoint="false"/>
- <arcpath id="015" x="8875.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="014" x="8435.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="015" x="8435.0" y="1812.0" curvePoint="false"/>
  <arcpath id="016" x="9327.0" y="1756.0" curvePoint="false"/>
  <arcpath id="017" x="9333.0" y="1725.0" curvePoint="false"/>
 </arc>
@@ -4132,8 +4120,8 @@
 <arc id="GoTowardsTheBall.GKClose2Ball to GKSeeBall" source="GoTowardsTheBall.GKClose2Ball" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="9333.0" y="1725.0" curvePoint="false"/>
  <arcpath id="001" x="9339.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="9735.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="9735.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="8915.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="8915.0" y="1866.0" curvePoint="false"/>
  <arcpath id="004" x="10155.0" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="10155.0" y="1976.0" curvePoint="false"/>
  <arcpath id="006" x="10155.0" y="2032.0" curvePoint="false"/>
@@ -4152,8 +4140,8 @@
 <arc id="GoTowardsTheBall.GKClose2Ball to GKClose2Ball" source="GoTowardsTheBall.GKClose2Ball" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="9333.0" y="1725.0" curvePoint="false"/>
  <arcpath id="001" x="9333.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="9395.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="9395.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="8735.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="8735.0" y="1866.0" curvePoint="false"/>
  <arcpath id="004" x="9475.0" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="9475.0" y="1976.0" curvePoint="false"/>
  <arcpath id="006" x="9475.0" y="2032.0" curvePoint="false"/>
@@ -4195,9 +4183,9 @@
 </arc>
 <arc id="GKTask.begin to GKTask.when.NOT_GKHasBall" source="GKTask.begin" target="GKTask.when.NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15528.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="15522.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="15370.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="15370.0" y="216.0" curvePoint="false"/>
+ <arcpath id="001" x="15528.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="15530.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="15530.0" y="216.0" curvePoint="false"/>
  <arcpath id="004" x="15643.0" y="272.0" curvePoint="false"/>
  <arcpath id="005" x="15643.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -4248,8 +4236,8 @@
  <arcpath id="043" x="17670.0" y="602.0" curvePoint="false"/>
  <arcpath id="044" x="17670.0" y="546.0" curvePoint="false"/>
  <arcpath id="045" x="17670.0" y="492.0" curvePoint="false"/>
- <arcpath id="046" x="16630.0" y="436.0" curvePoint="false"/>
- <arcpath id="047" x="16630.0" y="382.0" curvePoint="false"/>
+ <arcpath id="046" x="17670.0" y="436.0" curvePoint="false"/>
+ <arcpath id="047" x="17670.0" y="382.0" curvePoint="false"/>
  <arcpath id="048" x="15646.0" y="326.0" curvePoint="false"/>
  <arcpath id="049" x="15643.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -4262,8 +4250,8 @@
 <arc id="GKTask.when.NOT_GKHasBall to NOT_GKHasBall" source="GKTask.when.NOT_GKHasBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15643.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="15646.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="16630.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="16630.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="17670.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="17670.0" y="436.0" curvePoint="false"/>
  <arcpath id="004" x="17670.0" y="492.0" curvePoint="false"/>
  <arcpath id="005" x="17670.0" y="546.0" curvePoint="false"/>
  <arcpath id="006" x="17670.0" y="602.0" curvePoint="false"/>
@@ -4350,8 +4338,8 @@
  <arcpath id="011" x="16210.0" y="2032.0" curvePoint="false"/>
  <arcpath id="012" x="16210.0" y="1976.0" curvePoint="false"/>
  <arcpath id="013" x="16210.0" y="1922.0" curvePoint="false"/>
- <arcpath id="014" x="15240.0" y="1866.0" curvePoint="false"/>
- <arcpath id="015" x="15240.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="014" x="15250.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="015" x="15250.0" y="1812.0" curvePoint="false"/>
  <arcpath id="016" x="15764.0" y="1756.0" curvePoint="false"/>
  <arcpath id="017" x="15764.0" y="1702.0" curvePoint="false"/>
  <arcpath id="018" x="16027.0" y="1646.0" curvePoint="false"/>
@@ -4368,8 +4356,8 @@
  <arcpath id="029" x="15010.0" y="1042.0" curvePoint="false"/>
  <arcpath id="030" x="15856.0" y="986.0" curvePoint="false"/>
  <arcpath id="031" x="15856.0" y="932.0" curvePoint="false"/>
- <arcpath id="032" x="15846.0" y="876.0" curvePoint="false"/>
- <arcpath id="033" x="15846.0" y="822.0" curvePoint="false"/>
+ <arcpath id="032" x="15856.0" y="876.0" curvePoint="false"/>
+ <arcpath id="033" x="15856.0" y="822.0" curvePoint="false"/>
  <arcpath id="034" x="15431.0" y="766.0" curvePoint="false"/>
  <arcpath id="035" x="15428.0" y="735.0" curvePoint="false"/>
 </arc>
@@ -4382,8 +4370,8 @@
 <arc id="GKDefend.when.GKSeeBall to GKSeeBall" source="GKDefend.when.GKSeeBall" target="GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15428.0" y="735.0" curvePoint="false"/>
  <arcpath id="001" x="15431.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="15846.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="15846.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="15856.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="15856.0" y="876.0" curvePoint="false"/>
  <arcpath id="004" x="15856.0" y="932.0" curvePoint="false"/>
  <arcpath id="005" x="15856.0" y="986.0" curvePoint="false"/>
  <arcpath id="006" x="15010.0" y="1042.0" curvePoint="false"/>
@@ -4400,8 +4388,8 @@
  <arcpath id="017" x="16027.0" y="1646.0" curvePoint="false"/>
  <arcpath id="018" x="15764.0" y="1702.0" curvePoint="false"/>
  <arcpath id="019" x="15764.0" y="1756.0" curvePoint="false"/>
- <arcpath id="020" x="15240.0" y="1812.0" curvePoint="false"/>
- <arcpath id="021" x="15240.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="020" x="15250.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="021" x="15250.0" y="1866.0" curvePoint="false"/>
  <arcpath id="022" x="16210.0" y="1922.0" curvePoint="false"/>
  <arcpath id="023" x="16210.0" y="1976.0" curvePoint="false"/>
  <arcpath id="024" x="16210.0" y="2032.0" curvePoint="false"/>
@@ -4468,24 +4456,24 @@
  <arcpath id="023" x="17050.0" y="1482.0" curvePoint="false"/>
  <arcpath id="024" x="16870.0" y="1426.0" curvePoint="false"/>
  <arcpath id="025" x="16870.0" y="1372.0" curvePoint="false"/>
- <arcpath id="026" x="16220.0" y="1316.0" curvePoint="false"/>
- <arcpath id="027" x="16220.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="026" x="17150.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="027" x="17150.0" y="1262.0" curvePoint="false"/>
  <arcpath id="028" x="15738.0" y="1206.0" curvePoint="false"/>
  <arcpath id="029" x="15735.0" y="1175.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInPenaltyArea to BallInterception.when.BallInPenaltyArea.held" source="BallInterception.when.BallInPenaltyArea" target="BallInterception.when.BallInPenaltyArea.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15735.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="15732.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="15517.5" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="15517.5" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="15350.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="15350.0" y="1316.0" curvePoint="false"/>
  <arcpath id="004" x="15808.0" y="1372.0" curvePoint="false"/>
  <arcpath id="005" x="15808.0" y="1395.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.when.BallInPenaltyArea to BallInPenaltyArea" source="BallInterception.when.BallInPenaltyArea" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15735.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="15738.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="16220.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="16220.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="17150.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="17150.0" y="1316.0" curvePoint="false"/>
  <arcpath id="004" x="16870.0" y="1372.0" curvePoint="false"/>
  <arcpath id="005" x="16870.0" y="1426.0" curvePoint="false"/>
  <arcpath id="006" x="17050.0" y="1482.0" curvePoint="false"/>
@@ -4522,12 +4510,12 @@
 <arc id="BallInterception.LeaveOrStay.T0 to BallInterception.LeaveOrStay.T0.taken" source="BallInterception.LeaveOrStay.T0" target="BallInterception.LeaveOrStay.T0.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15777.0" y="1505.0" curvePoint="false"/>
  <arcpath id="001" x="15777.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="15407.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="15407.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="002" x="15397.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="15397.0" y="1615.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.LeaveOrStay.T0.taken to BallInterception.call.LeaveGoal" source="BallInterception.LeaveOrStay.T0.taken" target="BallInterception.call.LeaveGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="15407.0" y="1615.0" curvePoint="false"/>
- <arcpath id="001" x="15407.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="000" x="15397.0" y="1615.0" curvePoint="false"/>
+ <arcpath id="001" x="15397.0" y="1646.0" curvePoint="false"/>
  <arcpath id="002" x="15168.0" y="1702.0" curvePoint="false"/>
  <arcpath id="003" x="15168.0" y="1725.0" curvePoint="false"/>
 </arc>
@@ -4562,24 +4550,24 @@
  <arcpath id="009" x="15581.0" y="2252.0" curvePoint="false"/>
  <arcpath id="010" x="15520.0" y="2196.0" curvePoint="false"/>
  <arcpath id="011" x="15520.0" y="2142.0" curvePoint="false"/>
- <arcpath id="012" x="15070.0" y="2086.0" curvePoint="false"/>
- <arcpath id="013" x="15070.0" y="2032.0" curvePoint="false"/>
- <arcpath id="014" x="15168.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="012" x="15150.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="013" x="15150.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="014" x="15162.0" y="1976.0" curvePoint="false"/>
  <arcpath id="015" x="15165.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball to LeaveGoal.when.NOT_GKClose2Ball.held" source="LeaveGoal.when.NOT_GKClose2Ball" target="LeaveGoal.when.NOT_GKClose2Ball.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15165.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="15162.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="15006.666666666668" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="15006.666666666668" y="2086.0" curvePoint="false"/>
+ <arcpath id="001" x="15168.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="15330.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="15330.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="15568.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="15568.0" y="2165.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.NOT_GKClose2Ball to NOT_GKClose2Ball" source="LeaveGoal.when.NOT_GKClose2Ball" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15165.0" y="1945.0" curvePoint="false"/>
- <arcpath id="001" x="15168.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="15070.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="15070.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="001" x="15162.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="15150.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="15150.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="15520.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="15520.0" y="2196.0" curvePoint="false"/>
  <arcpath id="006" x="15581.0" y="2252.0" curvePoint="false"/>
@@ -4632,15 +4620,15 @@
 <arc id="LeaveGoal.stop.CloseTheShotAngle to LeaveGoal.loop" source="LeaveGoal.stop.CloseTheShotAngle" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15288.0" y="2495.0" curvePoint="false"/>
  <arcpath id="001" x="15291.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="15450.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="15450.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="15090.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="15090.0" y="2636.0" curvePoint="false"/>
  <arcpath id="004" x="15757.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="15757.0" y="2746.0" curvePoint="false"/>
  <arcpath id="006" x="16024.0" y="2802.0" curvePoint="false"/>
  <arcpath id="007" x="16024.0" y="2856.0" curvePoint="false"/>
  <arcpath id="008" x="15590.0" y="2912.0" curvePoint="false"/>
  <arcpath id="009" x="15590.0" y="2966.0" curvePoint="false"/>
- <arcpath id="010" x="15671.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="010" x="15659.0" y="3022.0" curvePoint="false"/>
  <arcpath id="011" x="15668.0" y="3045.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CloseTheShotAngle to GKClose2Ball" source="LeaveGoal.stop.CloseTheShotAngle" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -4668,24 +4656,24 @@
  <arcpath id="009" x="15591.0" y="2252.0" curvePoint="false"/>
  <arcpath id="010" x="15530.0" y="2196.0" curvePoint="false"/>
  <arcpath id="011" x="15530.0" y="2142.0" curvePoint="false"/>
- <arcpath id="012" x="15130.0" y="2086.0" curvePoint="false"/>
- <arcpath id="013" x="15130.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="012" x="15210.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="013" x="15210.0" y="2032.0" curvePoint="false"/>
  <arcpath id="014" x="14931.0" y="1976.0" curvePoint="false"/>
  <arcpath id="015" x="14928.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball to LeaveGoal.when.GKClose2Ball.held" source="LeaveGoal.when.GKClose2Ball" target="LeaveGoal.when.GKClose2Ball.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14928.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="14925.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="14956.666666666666" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="14956.666666666666" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="14910.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="14910.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="14928.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="14928.0" y="2165.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball to GKClose2Ball" source="LeaveGoal.when.GKClose2Ball" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14928.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="14931.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="15130.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="15130.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="15210.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="15210.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="15530.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="15530.0" y="2196.0" curvePoint="false"/>
  <arcpath id="006" x="15591.0" y="2252.0" curvePoint="false"/>
@@ -4719,17 +4707,17 @@
 </arc>
 <arc id="LeaveGoal.start.KickBall to action.KickBall" source="LeaveGoal.start.KickBall" target="action.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15560.0" y="2495.0" curvePoint="false"/>
- <arcpath id="001" x="15563.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="15870.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="15870.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="001" x="15557.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="002" x="15190.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="15190.0" y="2636.0" curvePoint="false"/>
  <arcpath id="004" x="15788.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="15785.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.KickBall to LeaveGoal.KickBall.running" source="LeaveGoal.start.KickBall" target="LeaveGoal.KickBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15560.0" y="2495.0" curvePoint="false"/>
- <arcpath id="001" x="15557.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="15410.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="15410.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="001" x="15563.0" y="2526.0" curvePoint="false"/>
+ <arcpath id="002" x="15870.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="15870.0" y="2636.0" curvePoint="false"/>
  <arcpath id="004" x="16128.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="16128.0" y="2715.0" curvePoint="false"/>
 </arc>
@@ -4748,30 +4736,26 @@
 <arc id="NOT_GKClose2Ball to LeaveGoal.stop.KickBall" source="NOT_GKClose2Ball" target="LeaveGoal.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4093.0" y="2605.0" curvePoint="false"/>
  <arcpath id="001" x="4096.0" y="2636.0" curvePoint="false"/>
- <arcpath id="002" x="3205.0" y="2692.0" curvePoint="false"/>
- <arcpath id="003" x="3205.0" y="2746.0" curvePoint="false"/>
- <arcpath id="004" x="3205.0" y="2754.0" curvePoint="false"/>
- <arcpath id="005" x="16276.0" y="2754.0" curvePoint="false"/>
- <arcpath id="006" x="16276.0" y="2802.0" curvePoint="false"/>
- <arcpath id="007" x="16282.0" y="2825.0" curvePoint="false"/>
+ <arcpath id="002" x="3405.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="003" x="3405.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="004" x="16276.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="005" x="16282.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.KickBall to LeaveGoal.loop" source="LeaveGoal.stop.KickBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16282.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="16282.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="15340.0" y="2912.0" curvePoint="false"/>
- <arcpath id="003" x="15340.0" y="2966.0" curvePoint="false"/>
- <arcpath id="004" x="15659.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="002" x="15710.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="003" x="15710.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="004" x="15677.0" y="3022.0" curvePoint="false"/>
  <arcpath id="005" x="15668.0" y="3045.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.KickBall to NOT_GKClose2Ball" source="LeaveGoal.stop.KickBall" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16282.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="16276.0" y="2802.0" curvePoint="false"/>
- <arcpath id="002" x="16276.0" y="2754.0" curvePoint="false"/>
- <arcpath id="003" x="3205.0" y="2754.0" curvePoint="false"/>
- <arcpath id="004" x="3205.0" y="2746.0" curvePoint="false"/>
- <arcpath id="005" x="3205.0" y="2692.0" curvePoint="false"/>
- <arcpath id="006" x="4096.0" y="2636.0" curvePoint="false"/>
- <arcpath id="007" x="4093.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="002" x="3405.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="003" x="3405.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="004" x="4096.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="005" x="4093.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.when.GKClose2Ball.held to LeaveGoal.KickOrCatch.T2" source="LeaveGoal.when.GKClose2Ball.held" target="LeaveGoal.KickOrCatch.T2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14928.0" y="2165.0" curvePoint="false"/>
@@ -4794,16 +4778,16 @@
 <arc id="LeaveGoal.start.CatchBall to action.CatchBall" source="LeaveGoal.start.CatchBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14706.0" y="2495.0" curvePoint="false"/>
  <arcpath id="001" x="14703.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="14670.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="14670.0" y="2636.0" curvePoint="false"/>
- <arcpath id="004" x="15291.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="002" x="14410.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="14410.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="004" x="15285.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="15288.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.start.CatchBall to LeaveGoal.CatchBall.running" source="LeaveGoal.start.CatchBall" target="LeaveGoal.CatchBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14706.0" y="2495.0" curvePoint="false"/>
  <arcpath id="001" x="14709.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="14875.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="14875.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="14670.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="14670.0" y="2636.0" curvePoint="false"/>
  <arcpath id="004" x="15528.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="15528.0" y="2715.0" curvePoint="false"/>
 </arc>
@@ -4822,24 +4806,24 @@
 <arc id="GKHasBall to LeaveGoal.stop.CatchBall" source="GKHasBall" target="LeaveGoal.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2623.0" y="2935.0" curvePoint="false"/>
  <arcpath id="001" x="2635.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2635.0" y="2896.0" curvePoint="false"/>
- <arcpath id="003" x="15489.0" y="2896.0" curvePoint="false"/>
+ <arcpath id="002" x="2635.0" y="2876.0" curvePoint="false"/>
+ <arcpath id="003" x="15489.0" y="2876.0" curvePoint="false"/>
  <arcpath id="004" x="15489.0" y="2856.0" curvePoint="false"/>
  <arcpath id="005" x="15492.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15492.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="15495.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="15630.0" y="2912.0" curvePoint="false"/>
- <arcpath id="003" x="15630.0" y="2966.0" curvePoint="false"/>
- <arcpath id="004" x="15677.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="002" x="15670.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="003" x="15670.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="004" x="15671.0" y="3022.0" curvePoint="false"/>
  <arcpath id="005" x="15668.0" y="3045.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall to GKHasBall" source="LeaveGoal.stop.CatchBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15492.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="15489.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="15489.0" y="2896.0" curvePoint="false"/>
- <arcpath id="003" x="2635.0" y="2896.0" curvePoint="false"/>
+ <arcpath id="002" x="15489.0" y="2876.0" curvePoint="false"/>
+ <arcpath id="003" x="2635.0" y="2876.0" curvePoint="false"/>
  <arcpath id="004" x="2635.0" y="2912.0" curvePoint="false"/>
  <arcpath id="005" x="2623.0" y="2935.0" curvePoint="false"/>
 </arc>
@@ -4857,31 +4841,27 @@
 </arc>
 <arc id="NOT_GKClose2Ball to LeaveGoal.stop.CatchBall_2" source="NOT_GKClose2Ball" target="LeaveGoal.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4093.0" y="2605.0" curvePoint="false"/>
- <arcpath id="001" x="4084.0" y="2636.0" curvePoint="false"/>
- <arcpath id="002" x="3141.0" y="2692.0" curvePoint="false"/>
- <arcpath id="003" x="3141.0" y="2746.0" curvePoint="false"/>
- <arcpath id="004" x="3141.0" y="2750.0" curvePoint="false"/>
- <arcpath id="005" x="16046.0" y="2750.0" curvePoint="false"/>
- <arcpath id="006" x="16046.0" y="2802.0" curvePoint="false"/>
- <arcpath id="007" x="16052.0" y="2825.0" curvePoint="false"/>
+ <arcpath id="001" x="4090.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="3205.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="003" x="3205.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="004" x="16046.0" y="2802.0" curvePoint="false"/>
+ <arcpath id="005" x="16052.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall_2 to LeaveGoal.loop" source="LeaveGoal.stop.CatchBall_2" target="LeaveGoal.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16052.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="16052.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="15573.636363636364" y="2912.0" curvePoint="false"/>
- <arcpath id="003" x="15573.636363636364" y="2966.0" curvePoint="false"/>
+ <arcpath id="002" x="15630.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="003" x="15630.0" y="2966.0" curvePoint="false"/>
  <arcpath id="004" x="15665.0" y="3022.0" curvePoint="false"/>
  <arcpath id="005" x="15668.0" y="3045.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.stop.CatchBall_2 to NOT_GKClose2Ball" source="LeaveGoal.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16052.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="16046.0" y="2802.0" curvePoint="false"/>
- <arcpath id="002" x="16046.0" y="2750.0" curvePoint="false"/>
- <arcpath id="003" x="3141.0" y="2750.0" curvePoint="false"/>
- <arcpath id="004" x="3141.0" y="2746.0" curvePoint="false"/>
- <arcpath id="005" x="3141.0" y="2692.0" curvePoint="false"/>
- <arcpath id="006" x="4084.0" y="2636.0" curvePoint="false"/>
- <arcpath id="007" x="4093.0" y="2605.0" curvePoint="false"/>
+ <arcpath id="002" x="3205.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="003" x="3205.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="004" x="4090.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="005" x="4093.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.exit" source="LeaveGoal.loop" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15668.0" y="3045.0" curvePoint="false"/>
@@ -4891,9 +4871,9 @@
 </arc>
 <arc id="GKHasBall to LeaveGoal.loop.exit" source="GKHasBall" target="LeaveGoal.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2623.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2620.0" y="2966.0" curvePoint="false"/>
- <arcpath id="002" x="2485.0" y="3022.0" curvePoint="false"/>
- <arcpath id="003" x="2485.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="001" x="2626.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="002" x="2665.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="003" x="2665.0" y="3076.0" curvePoint="false"/>
  <arcpath id="004" x="15325.0" y="3132.0" curvePoint="false"/>
  <arcpath id="005" x="15328.0" y="3155.0" curvePoint="false"/>
 </arc>
@@ -4906,9 +4886,9 @@
 <arc id="LeaveGoal.loop.exit to GKHasBall" source="LeaveGoal.loop.exit" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15328.0" y="3155.0" curvePoint="false"/>
  <arcpath id="001" x="15325.0" y="3132.0" curvePoint="false"/>
- <arcpath id="002" x="2485.0" y="3076.0" curvePoint="false"/>
- <arcpath id="003" x="2485.0" y="3022.0" curvePoint="false"/>
- <arcpath id="004" x="2620.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="002" x="2665.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="003" x="2665.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="004" x="2626.0" y="2966.0" curvePoint="false"/>
  <arcpath id="005" x="2623.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="LeaveGoal.loop to LeaveGoal.loop.again" source="LeaveGoal.loop" target="LeaveGoal.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -4920,8 +4900,8 @@
 <arc id="NOT_GKHasBall to LeaveGoal.loop.again" source="NOT_GKHasBall" target="LeaveGoal.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
  <arcpath id="001" x="2737.0" y="2966.0" curvePoint="false"/>
- <arcpath id="002" x="3985.0" y="3022.0" curvePoint="false"/>
- <arcpath id="003" x="3985.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="002" x="4125.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="003" x="4125.0" y="3076.0" curvePoint="false"/>
  <arcpath id="004" x="16382.0" y="3132.0" curvePoint="false"/>
  <arcpath id="005" x="16388.0" y="3155.0" curvePoint="false"/>
 </arc>
@@ -4956,8 +4936,8 @@
 <arc id="LeaveGoal.loop.again to NOT_GKHasBall" source="LeaveGoal.loop.again" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16388.0" y="3155.0" curvePoint="false"/>
  <arcpath id="001" x="16382.0" y="3132.0" curvePoint="false"/>
- <arcpath id="002" x="3985.0" y="3076.0" curvePoint="false"/>
- <arcpath id="003" x="3985.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="002" x="4125.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="003" x="4125.0" y="3022.0" curvePoint="false"/>
  <arcpath id="004" x="2737.0" y="2966.0" curvePoint="false"/>
  <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
@@ -4970,8 +4950,8 @@
 <arc id="task.LeaveGoal to LeaveGoal.finish" source="task.LeaveGoal" target="LeaveGoal.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="13628.0" y="1835.0" curvePoint="false"/>
  <arcpath id="001" x="13628.0" y="1866.0" curvePoint="false"/>
- <arcpath id="002" x="13942.0" y="1922.0" curvePoint="false"/>
- <arcpath id="003" x="13942.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="13610.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="003" x="13610.0" y="1976.0" curvePoint="false"/>
  <arcpath id="004" x="13830.0" y="2032.0" curvePoint="false"/>
  <arcpath id="005" x="13830.0" y="2086.0" curvePoint="false"/>
  <arcpath id="006" x="13830.0" y="2142.0" curvePoint="false"/>
@@ -5026,8 +5006,8 @@
 <arc id="BallInterception.start.DefendOnGoalLine to action.DefendOnGoalLine" source="BallInterception.start.DefendOnGoalLine" target="action.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15792.0" y="1725.0" curvePoint="false"/>
  <arcpath id="001" x="15789.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="15670.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="15670.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="14912.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="14912.0" y="1866.0" curvePoint="false"/>
  <arcpath id="004" x="15743.0" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="15743.0" y="1976.0" curvePoint="false"/>
  <arcpath id="006" x="15570.0" y="2032.0" curvePoint="false"/>
@@ -5054,8 +5034,8 @@
 <arc id="BallInterception.DefendOnGoalLine.running to BallInterception.stop.DefendOnGoalLine" source="BallInterception.DefendOnGoalLine.running" target="BallInterception.stop.DefendOnGoalLine"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16948.0" y="1835.0" curvePoint="false"/>
  <arcpath id="001" x="16948.0" y="1866.0" curvePoint="false"/>
- <arcpath id="002" x="16880.0" y="1922.0" curvePoint="false"/>
- <arcpath id="003" x="16880.0" y="1976.0" curvePoint="false"/>
+ <arcpath id="002" x="16830.0" y="1922.0" curvePoint="false"/>
+ <arcpath id="003" x="16830.0" y="1976.0" curvePoint="false"/>
  <arcpath id="004" x="16830.0" y="2032.0" curvePoint="false"/>
  <arcpath id="005" x="16830.0" y="2086.0" curvePoint="false"/>
  <arcpath id="006" x="16830.0" y="2142.0" curvePoint="false"/>
@@ -5078,8 +5058,8 @@
 <arc id="BallInterception.stop.DefendOnGoalLine to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16848.0" y="2495.0" curvePoint="false"/>
  <arcpath id="001" x="16851.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="16540.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="16540.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="16170.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="16170.0" y="2636.0" curvePoint="false"/>
  <arcpath id="004" x="16340.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="16340.0" y="2746.0" curvePoint="false"/>
  <arcpath id="006" x="16473.0" y="2802.0" curvePoint="false"/>
@@ -5132,8 +5112,8 @@
 <arc id="BallInterception.start.Go2HomePosition to BallInterception.Go2HomePosition.running" source="BallInterception.start.Go2HomePosition" target="BallInterception.Go2HomePosition.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15468.0" y="1725.0" curvePoint="false"/>
  <arcpath id="001" x="15471.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="14930.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="14930.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="002" x="14940.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="14940.0" y="1835.0" curvePoint="false"/>
 </arc>
 <arc id="action.Go2HomePosition to BallInterception.stop.Go2HomePosition" source="action.Go2HomePosition" target="BallInterception.stop.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14728.0" y="1835.0" curvePoint="false"/>
@@ -5142,8 +5122,8 @@
  <arcpath id="003" x="15771.0" y="1945.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.Go2HomePosition.running to BallInterception.stop.Go2HomePosition" source="BallInterception.Go2HomePosition.running" target="BallInterception.stop.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="14930.0" y="1835.0" curvePoint="false"/>
- <arcpath id="001" x="14930.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="000" x="14940.0" y="1835.0" curvePoint="false"/>
+ <arcpath id="001" x="14940.0" y="1866.0" curvePoint="false"/>
  <arcpath id="002" x="15774.0" y="1922.0" curvePoint="false"/>
  <arcpath id="003" x="15771.0" y="1945.0" curvePoint="false"/>
 </arc>
@@ -5156,8 +5136,8 @@
 <arc id="BallInterception.stop.Go2HomePosition to BallInterception.after.Go2HomePosition" source="BallInterception.stop.Go2HomePosition" target="BallInterception.after.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15771.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="15774.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="15516.666666666668" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="15516.666666666668" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="16130.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="16130.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="16148.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="16148.0" y="2165.0" curvePoint="false"/>
 </arc>
@@ -5206,8 +5186,8 @@
 <arc id="BallInterception.stop.DefendOnGoalLine_2 to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16148.0" y="2495.0" curvePoint="false"/>
  <arcpath id="001" x="16151.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="15860.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="15860.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="15050.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="15050.0" y="2636.0" curvePoint="false"/>
  <arcpath id="004" x="15747.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="15747.0" y="2746.0" curvePoint="false"/>
  <arcpath id="006" x="16014.0" y="2802.0" curvePoint="false"/>
@@ -5246,8 +5226,8 @@
 <arc id="BallInterception.when.BallInCloseGoal to BallInterception.when.BallInCloseGoal.held" source="BallInterception.when.BallInCloseGoal" target="BallInterception.when.BallInCloseGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15428.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="15431.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="15256.666666666668" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="15256.666666666668" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="14730.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="14730.0" y="1316.0" curvePoint="false"/>
  <arcpath id="004" x="15128.0" y="1372.0" curvePoint="false"/>
  <arcpath id="005" x="15128.0" y="1395.0" curvePoint="false"/>
 </arc>
@@ -5304,8 +5284,8 @@
  <arcpath id="013" x="15250.0" y="2032.0" curvePoint="false"/>
  <arcpath id="014" x="15412.0" y="1976.0" curvePoint="false"/>
  <arcpath id="015" x="15412.0" y="1922.0" curvePoint="false"/>
- <arcpath id="016" x="14540.0" y="1866.0" curvePoint="false"/>
- <arcpath id="017" x="14540.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="016" x="14490.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="017" x="14490.0" y="1812.0" curvePoint="false"/>
  <arcpath id="018" x="14071.0" y="1756.0" curvePoint="false"/>
  <arcpath id="019" x="14068.0" y="1725.0" curvePoint="false"/>
 </arc>
@@ -5318,8 +5298,8 @@
 <arc id="BallInterception.stop.GoTowardsTheBall to GKClose2Ball" source="BallInterception.stop.GoTowardsTheBall" target="GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14068.0" y="1725.0" curvePoint="false"/>
  <arcpath id="001" x="14071.0" y="1756.0" curvePoint="false"/>
- <arcpath id="002" x="14540.0" y="1812.0" curvePoint="false"/>
- <arcpath id="003" x="14540.0" y="1866.0" curvePoint="false"/>
+ <arcpath id="002" x="14490.0" y="1812.0" curvePoint="false"/>
+ <arcpath id="003" x="14490.0" y="1866.0" curvePoint="false"/>
  <arcpath id="004" x="15412.0" y="1922.0" curvePoint="false"/>
  <arcpath id="005" x="15412.0" y="1976.0" curvePoint="false"/>
  <arcpath id="006" x="15250.0" y="2032.0" curvePoint="false"/>
@@ -5346,8 +5326,8 @@
 <arc id="BallInterception.start.CatchBall to action.CatchBall" source="BallInterception.start.CatchBall" target="action.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="13688.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="13691.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="13950.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="13950.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="14230.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="14230.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="14230.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="14230.0" y="2196.0" curvePoint="false"/>
  <arcpath id="006" x="14230.0" y="2252.0" curvePoint="false"/>
@@ -5358,14 +5338,14 @@
  <arcpath id="011" x="14678.0" y="2526.0" curvePoint="false"/>
  <arcpath id="012" x="14450.0" y="2582.0" curvePoint="false"/>
  <arcpath id="013" x="14450.0" y="2636.0" curvePoint="false"/>
- <arcpath id="014" x="15285.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="014" x="15291.0" y="2692.0" curvePoint="false"/>
  <arcpath id="015" x="15288.0" y="2715.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.start.CatchBall to BallInterception.CatchBall.running" source="BallInterception.start.CatchBall" target="BallInterception.CatchBall.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="13688.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="13685.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="13856.666666666666" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="13856.666666666666" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="13910.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="13910.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="13928.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="13928.0" y="2165.0" curvePoint="false"/>
 </arc>
@@ -5378,8 +5358,8 @@
 <arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="13928.0" y="2165.0" curvePoint="false"/>
  <arcpath id="001" x="13925.0" y="2196.0" curvePoint="false"/>
- <arcpath id="002" x="13900.0" y="2252.0" curvePoint="false"/>
- <arcpath id="003" x="13900.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="002" x="13890.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="003" x="13890.0" y="2306.0" curvePoint="false"/>
  <arcpath id="004" x="13890.0" y="2362.0" curvePoint="false"/>
  <arcpath id="005" x="13890.0" y="2416.0" curvePoint="false"/>
  <arcpath id="006" x="13890.0" y="2472.0" curvePoint="false"/>
@@ -5400,8 +5380,8 @@
 <arc id="BallInterception.stop.CatchBall to BallInterception.loop" source="BallInterception.stop.CatchBall" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14948.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="14951.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="15140.0" y="2912.0" curvePoint="false"/>
- <arcpath id="003" x="15140.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="002" x="15350.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="003" x="15350.0" y="2966.0" curvePoint="false"/>
  <arcpath id="004" x="15350.0" y="3022.0" curvePoint="false"/>
  <arcpath id="005" x="15350.0" y="3076.0" curvePoint="false"/>
  <arcpath id="006" x="15530.0" y="3132.0" curvePoint="false"/>
@@ -5428,8 +5408,8 @@
 <arc id="BallInterception.CatchBall.running to BallInterception.stop.CatchBall_2" source="BallInterception.CatchBall.running" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="13928.0" y="2165.0" curvePoint="false"/>
  <arcpath id="001" x="13931.0" y="2196.0" curvePoint="false"/>
- <arcpath id="002" x="13920.0" y="2252.0" curvePoint="false"/>
- <arcpath id="003" x="13920.0" y="2306.0" curvePoint="false"/>
+ <arcpath id="002" x="13930.0" y="2252.0" curvePoint="false"/>
+ <arcpath id="003" x="13930.0" y="2306.0" curvePoint="false"/>
  <arcpath id="004" x="13930.0" y="2362.0" curvePoint="false"/>
  <arcpath id="005" x="13930.0" y="2416.0" curvePoint="false"/>
  <arcpath id="006" x="13930.0" y="2472.0" curvePoint="false"/>
@@ -5443,17 +5423,17 @@
 </arc>
 <arc id="NOT_GKClose2Ball to BallInterception.stop.CatchBall_2" source="NOT_GKClose2Ball" target="BallInterception.stop.CatchBall_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="4093.0" y="2605.0" curvePoint="false"/>
- <arcpath id="001" x="4090.0" y="2636.0" curvePoint="false"/>
- <arcpath id="002" x="3161.0" y="2692.0" curvePoint="false"/>
- <arcpath id="003" x="3161.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="001" x="4084.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="3141.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="003" x="3141.0" y="2746.0" curvePoint="false"/>
  <arcpath id="004" x="15207.0" y="2802.0" curvePoint="false"/>
  <arcpath id="005" x="15213.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.stop.CatchBall_2 to BallInterception.loop" source="BallInterception.stop.CatchBall_2" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15213.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="15213.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="15150.0" y="2912.0" curvePoint="false"/>
- <arcpath id="003" x="15150.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="002" x="15310.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="003" x="15310.0" y="2966.0" curvePoint="false"/>
  <arcpath id="004" x="15310.0" y="3022.0" curvePoint="false"/>
  <arcpath id="005" x="15310.0" y="3076.0" curvePoint="false"/>
  <arcpath id="006" x="15501.0" y="3132.0" curvePoint="false"/>
@@ -5468,9 +5448,9 @@
 <arc id="BallInterception.stop.CatchBall_2 to NOT_GKClose2Ball" source="BallInterception.stop.CatchBall_2" target="NOT_GKClose2Ball"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15213.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="15207.0" y="2802.0" curvePoint="false"/>
- <arcpath id="002" x="3161.0" y="2746.0" curvePoint="false"/>
- <arcpath id="003" x="3161.0" y="2692.0" curvePoint="false"/>
- <arcpath id="004" x="4090.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="3141.0" y="2746.0" curvePoint="false"/>
+ <arcpath id="003" x="3141.0" y="2692.0" curvePoint="false"/>
+ <arcpath id="004" x="4084.0" y="2636.0" curvePoint="false"/>
  <arcpath id="005" x="4093.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.begin to BallInterception.when.BallInOffGoal" source="BallInterception.begin" target="BallInterception.when.BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -5488,8 +5468,8 @@
 <arc id="BallInterception.when.BallInOffGoal to BallInterception.when.BallInOffGoal.held" source="BallInterception.when.BallInOffGoal" target="BallInterception.when.BallInOffGoal.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="16056.0" y="1175.0" curvePoint="false"/>
  <arcpath id="001" x="16059.0" y="1206.0" curvePoint="false"/>
- <arcpath id="002" x="15615.0" y="1262.0" curvePoint="false"/>
- <arcpath id="003" x="15615.0" y="1316.0" curvePoint="false"/>
+ <arcpath id="002" x="14890.0" y="1262.0" curvePoint="false"/>
+ <arcpath id="003" x="14890.0" y="1316.0" curvePoint="false"/>
  <arcpath id="004" x="15470.0" y="1372.0" curvePoint="false"/>
  <arcpath id="005" x="15470.0" y="1395.0" curvePoint="false"/>
 </arc>
@@ -5508,8 +5488,8 @@
 <arc id="BallInterception.start.Go2HomePosition_2 to action.Go2HomePosition" source="BallInterception.start.Go2HomePosition_2" target="action.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15449.0" y="1505.0" curvePoint="false"/>
  <arcpath id="001" x="15452.0" y="1536.0" curvePoint="false"/>
- <arcpath id="002" x="15379.0" y="1592.0" curvePoint="false"/>
- <arcpath id="003" x="15379.0" y="1646.0" curvePoint="false"/>
+ <arcpath id="002" x="15686.0" y="1592.0" curvePoint="false"/>
+ <arcpath id="003" x="15686.0" y="1646.0" curvePoint="false"/>
  <arcpath id="004" x="15415.0" y="1702.0" curvePoint="false"/>
  <arcpath id="005" x="15415.0" y="1756.0" curvePoint="false"/>
  <arcpath id="006" x="15415.0" y="1760.0" curvePoint="false"/>
@@ -5548,8 +5528,8 @@
 <arc id="BallInterception.stop.Go2HomePosition_2 to BallInterception.after.Go2HomePosition_2" source="BallInterception.stop.Go2HomePosition_2" target="BallInterception.after.Go2HomePosition_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15440.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="15443.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="14983.333333333332" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="14983.333333333332" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="15110.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="15110.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="15210.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="15210.0" y="2165.0" curvePoint="false"/>
 </arc>
@@ -5592,8 +5572,8 @@
 <arc id="NOT_BallInOffGoal to BallInterception.stop.DefendOnGoalLine_3" source="NOT_BallInOffGoal" target="BallInterception.stop.DefendOnGoalLine_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="5522.0" y="1285.0" curvePoint="false"/>
  <arcpath id="001" x="5516.0" y="1316.0" curvePoint="false"/>
- <arcpath id="002" x="2595.0" y="1372.0" curvePoint="false"/>
- <arcpath id="003" x="2595.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="002" x="1105.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="003" x="1105.0" y="1426.0" curvePoint="false"/>
  <arcpath id="004" x="1105.0" y="1482.0" curvePoint="false"/>
  <arcpath id="005" x="1105.0" y="1536.0" curvePoint="false"/>
  <arcpath id="006" x="1105.0" y="1592.0" curvePoint="false"/>
@@ -5618,8 +5598,8 @@
 <arc id="BallInterception.stop.DefendOnGoalLine_3 to BallInterception.loop" source="BallInterception.stop.DefendOnGoalLine_3" target="BallInterception.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14368.0" y="2495.0" curvePoint="false"/>
  <arcpath id="001" x="14368.0" y="2526.0" curvePoint="false"/>
- <arcpath id="002" x="14790.0" y="2582.0" curvePoint="false"/>
- <arcpath id="003" x="14790.0" y="2636.0" curvePoint="false"/>
+ <arcpath id="002" x="14350.0" y="2582.0" curvePoint="false"/>
+ <arcpath id="003" x="14350.0" y="2636.0" curvePoint="false"/>
  <arcpath id="004" x="15230.0" y="2692.0" curvePoint="false"/>
  <arcpath id="005" x="15230.0" y="2746.0" curvePoint="false"/>
  <arcpath id="006" x="15690.0" y="2802.0" curvePoint="false"/>
@@ -5658,8 +5638,8 @@
  <arcpath id="017" x="1105.0" y="1592.0" curvePoint="false"/>
  <arcpath id="018" x="1105.0" y="1536.0" curvePoint="false"/>
  <arcpath id="019" x="1105.0" y="1482.0" curvePoint="false"/>
- <arcpath id="020" x="2595.0" y="1426.0" curvePoint="false"/>
- <arcpath id="021" x="2595.0" y="1372.0" curvePoint="false"/>
+ <arcpath id="020" x="1105.0" y="1426.0" curvePoint="false"/>
+ <arcpath id="021" x="1105.0" y="1372.0" curvePoint="false"/>
  <arcpath id="022" x="5516.0" y="1316.0" curvePoint="false"/>
  <arcpath id="023" x="5522.0" y="1285.0" curvePoint="false"/>
 </arc>
@@ -5671,9 +5651,9 @@
 </arc>
 <arc id="GKHasBall to BallInterception.loop.exit" source="GKHasBall" target="BallInterception.loop.exit"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2623.0" y="2935.0" curvePoint="false"/>
- <arcpath id="001" x="2626.0" y="2966.0" curvePoint="false"/>
- <arcpath id="002" x="2545.0" y="3022.0" curvePoint="false"/>
- <arcpath id="003" x="2545.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="001" x="2620.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="002" x="2485.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="003" x="2485.0" y="3076.0" curvePoint="false"/>
  <arcpath id="004" x="2485.0" y="3132.0" curvePoint="false"/>
  <arcpath id="005" x="2485.0" y="3186.0" curvePoint="false"/>
  <arcpath id="006" x="2485.0" y="3242.0" curvePoint="false"/>
@@ -5702,9 +5682,9 @@
  <arcpath id="007" x="2485.0" y="3242.0" curvePoint="false"/>
  <arcpath id="008" x="2485.0" y="3186.0" curvePoint="false"/>
  <arcpath id="009" x="2485.0" y="3132.0" curvePoint="false"/>
- <arcpath id="010" x="2545.0" y="3076.0" curvePoint="false"/>
- <arcpath id="011" x="2545.0" y="3022.0" curvePoint="false"/>
- <arcpath id="012" x="2626.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="010" x="2485.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="011" x="2485.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="012" x="2620.0" y="2966.0" curvePoint="false"/>
  <arcpath id="013" x="2623.0" y="2935.0" curvePoint="false"/>
 </arc>
 <arc id="BallInterception.loop to BallInterception.loop.again" source="BallInterception.loop" target="BallInterception.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
@@ -5716,8 +5696,8 @@
 <arc id="NOT_GKHasBall to BallInterception.loop.again" source="NOT_GKHasBall" target="BallInterception.loop.again"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
  <arcpath id="001" x="2731.0" y="2966.0" curvePoint="false"/>
- <arcpath id="002" x="3915.0" y="3022.0" curvePoint="false"/>
- <arcpath id="003" x="3915.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="002" x="3985.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="003" x="3985.0" y="3076.0" curvePoint="false"/>
  <arcpath id="004" x="3785.0" y="3132.0" curvePoint="false"/>
  <arcpath id="005" x="3785.0" y="3186.0" curvePoint="false"/>
  <arcpath id="006" x="3785.0" y="3242.0" curvePoint="false"/>
@@ -5790,8 +5770,8 @@
  <arcpath id="007" x="3785.0" y="3242.0" curvePoint="false"/>
  <arcpath id="008" x="3785.0" y="3186.0" curvePoint="false"/>
  <arcpath id="009" x="3785.0" y="3132.0" curvePoint="false"/>
- <arcpath id="010" x="3915.0" y="3076.0" curvePoint="false"/>
- <arcpath id="011" x="3915.0" y="3022.0" curvePoint="false"/>
+ <arcpath id="010" x="3985.0" y="3076.0" curvePoint="false"/>
+ <arcpath id="011" x="3985.0" y="3022.0" curvePoint="false"/>
  <arcpath id="012" x="2731.0" y="2966.0" curvePoint="false"/>
  <arcpath id="013" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
@@ -5900,22 +5880,22 @@
  <arcpath id="029" x="17530.0" y="1042.0" curvePoint="false"/>
  <arcpath id="030" x="17530.0" y="986.0" curvePoint="false"/>
  <arcpath id="031" x="17530.0" y="932.0" curvePoint="false"/>
- <arcpath id="032" x="16610.0" y="876.0" curvePoint="false"/>
- <arcpath id="033" x="16610.0" y="822.0" curvePoint="false"/>
+ <arcpath id="032" x="17530.0" y="876.0" curvePoint="false"/>
+ <arcpath id="033" x="17530.0" y="822.0" curvePoint="false"/>
  <arcpath id="034" x="15711.0" y="766.0" curvePoint="false"/>
  <arcpath id="035" x="15708.0" y="735.0" curvePoint="false"/>
 </arc>
 <arc id="GKDefend.when.NOT_GKSeeBall to GKDefend.when.NOT_GKSeeBall.held" source="GKDefend.when.NOT_GKSeeBall" target="GKDefend.when.NOT_GKSeeBall.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15708.0" y="735.0" curvePoint="false"/>
  <arcpath id="001" x="15705.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="15592.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="15592.0" y="845.0" curvePoint="false"/>
+ <arcpath id="002" x="15602.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="15602.0" y="845.0" curvePoint="false"/>
 </arc>
 <arc id="GKDefend.when.NOT_GKSeeBall to NOT_GKSeeBall" source="GKDefend.when.NOT_GKSeeBall" target="NOT_GKSeeBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15708.0" y="735.0" curvePoint="false"/>
  <arcpath id="001" x="15711.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="16610.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="16610.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="17530.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="17530.0" y="876.0" curvePoint="false"/>
  <arcpath id="004" x="17530.0" y="932.0" curvePoint="false"/>
  <arcpath id="005" x="17530.0" y="986.0" curvePoint="false"/>
  <arcpath id="006" x="17530.0" y="1042.0" curvePoint="false"/>
@@ -5950,16 +5930,16 @@
  <arcpath id="035" x="4600.0" y="2605.0" curvePoint="false"/>
 </arc>
 <arc id="GKDefend.when.NOT_GKSeeBall.held to GKDefend.start.Go2HomePosition" source="GKDefend.when.NOT_GKSeeBall.held" target="GKDefend.start.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="15592.0" y="845.0" curvePoint="false"/>
- <arcpath id="001" x="15592.0" y="876.0" curvePoint="false"/>
+ <arcpath id="000" x="15602.0" y="845.0" curvePoint="false"/>
+ <arcpath id="001" x="15602.0" y="876.0" curvePoint="false"/>
  <arcpath id="002" x="15616.0" y="932.0" curvePoint="false"/>
  <arcpath id="003" x="15616.0" y="955.0" curvePoint="false"/>
 </arc>
 <arc id="GKDefend.start.Go2HomePosition to action.Go2HomePosition" source="GKDefend.start.Go2HomePosition" target="action.Go2HomePosition"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15616.0" y="955.0" curvePoint="false"/>
  <arcpath id="001" x="15619.0" y="986.0" curvePoint="false"/>
- <arcpath id="002" x="15110.0" y="1042.0" curvePoint="false"/>
- <arcpath id="003" x="15110.0" y="1096.0" curvePoint="false"/>
+ <arcpath id="002" x="14710.0" y="1042.0" curvePoint="false"/>
+ <arcpath id="003" x="14710.0" y="1096.0" curvePoint="false"/>
  <arcpath id="004" x="14710.0" y="1152.0" curvePoint="false"/>
  <arcpath id="005" x="14710.0" y="1206.0" curvePoint="false"/>
  <arcpath id="006" x="14970.0" y="1262.0" curvePoint="false"/>
@@ -6018,8 +5998,8 @@
 <arc id="GKDefend.stop.Go2HomePosition to GKDefend.end" source="GKDefend.stop.Go2HomePosition" target="GKDefend.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="14388.0" y="1945.0" curvePoint="false"/>
  <arcpath id="001" x="14391.0" y="1976.0" curvePoint="false"/>
- <arcpath id="002" x="13900.0" y="2032.0" curvePoint="false"/>
- <arcpath id="003" x="13900.0" y="2086.0" curvePoint="false"/>
+ <arcpath id="002" x="13430.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="003" x="13430.0" y="2086.0" curvePoint="false"/>
  <arcpath id="004" x="13430.0" y="2142.0" curvePoint="false"/>
  <arcpath id="005" x="13430.0" y="2196.0" curvePoint="false"/>
  <arcpath id="006" x="13430.0" y="2252.0" curvePoint="false"/>
@@ -6141,9 +6121,9 @@
 </arc>
 <arc id="GKTask.begin to GKTask.when.GKHasBall" source="GKTask.begin" target="GKTask.when.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15528.0" y="75.0" curvePoint="false"/>
- <arcpath id="001" x="15528.0" y="106.0" curvePoint="false"/>
- <arcpath id="002" x="15410.0" y="162.0" curvePoint="false"/>
- <arcpath id="003" x="15410.0" y="216.0" curvePoint="false"/>
+ <arcpath id="001" x="15522.0" y="106.0" curvePoint="false"/>
+ <arcpath id="002" x="15370.0" y="162.0" curvePoint="false"/>
+ <arcpath id="003" x="15370.0" y="216.0" curvePoint="false"/>
  <arcpath id="004" x="15448.0" y="272.0" curvePoint="false"/>
  <arcpath id="005" x="15448.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -6194,8 +6174,8 @@
  <arcpath id="043" x="13040.0" y="602.0" curvePoint="false"/>
  <arcpath id="044" x="13870.0" y="546.0" curvePoint="false"/>
  <arcpath id="045" x="13870.0" y="492.0" curvePoint="false"/>
- <arcpath id="046" x="14520.0" y="436.0" curvePoint="false"/>
- <arcpath id="047" x="14520.0" y="382.0" curvePoint="false"/>
+ <arcpath id="046" x="13800.0" y="436.0" curvePoint="false"/>
+ <arcpath id="047" x="13800.0" y="382.0" curvePoint="false"/>
  <arcpath id="048" x="15451.0" y="326.0" curvePoint="false"/>
  <arcpath id="049" x="15448.0" y="295.0" curvePoint="false"/>
 </arc>
@@ -6208,8 +6188,8 @@
 <arc id="GKTask.when.GKHasBall to GKHasBall" source="GKTask.when.GKHasBall" target="GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15448.0" y="295.0" curvePoint="false"/>
  <arcpath id="001" x="15451.0" y="326.0" curvePoint="false"/>
- <arcpath id="002" x="14520.0" y="382.0" curvePoint="false"/>
- <arcpath id="003" x="14520.0" y="436.0" curvePoint="false"/>
+ <arcpath id="002" x="13800.0" y="382.0" curvePoint="false"/>
+ <arcpath id="003" x="13800.0" y="436.0" curvePoint="false"/>
  <arcpath id="004" x="13870.0" y="492.0" curvePoint="false"/>
  <arcpath id="005" x="13870.0" y="546.0" curvePoint="false"/>
  <arcpath id="006" x="13040.0" y="602.0" curvePoint="false"/>
@@ -6284,8 +6264,8 @@
 <arc id="DistributeBall2Teammates.start.KickBall to action.KickBall" source="DistributeBall2Teammates.start.KickBall" target="action.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="13708.0" y="735.0" curvePoint="false"/>
  <arcpath id="001" x="13711.0" y="766.0" curvePoint="false"/>
- <arcpath id="002" x="14580.0" y="822.0" curvePoint="false"/>
- <arcpath id="003" x="14580.0" y="876.0" curvePoint="false"/>
+ <arcpath id="002" x="15574.0" y="822.0" curvePoint="false"/>
+ <arcpath id="003" x="15574.0" y="876.0" curvePoint="false"/>
  <arcpath id="004" x="15588.0" y="932.0" curvePoint="false"/>
  <arcpath id="005" x="15588.0" y="986.0" curvePoint="false"/>
  <arcpath id="006" x="13562.0" y="1042.0" curvePoint="false"/>
@@ -6306,8 +6286,8 @@
  <arcpath id="021" x="14410.0" y="1866.0" curvePoint="false"/>
  <arcpath id="022" x="14621.0" y="1922.0" curvePoint="false"/>
  <arcpath id="023" x="14621.0" y="1976.0" curvePoint="false"/>
- <arcpath id="024" x="14993.333333333332" y="2032.0" curvePoint="false"/>
- <arcpath id="025" x="14993.333333333332" y="2086.0" curvePoint="false"/>
+ <arcpath id="024" x="14990.0" y="2032.0" curvePoint="false"/>
+ <arcpath id="025" x="14990.0" y="2086.0" curvePoint="false"/>
  <arcpath id="026" x="15182.0" y="2142.0" curvePoint="false"/>
  <arcpath id="027" x="15182.0" y="2196.0" curvePoint="false"/>
  <arcpath id="028" x="14676.0" y="2252.0" curvePoint="false"/>
@@ -6336,8 +6316,8 @@
 <arc id="DistributeBall2Teammates.KickBall.running to DistributeBall2Teammates.stop.KickBall" source="DistributeBall2Teammates.KickBall.running" target="DistributeBall2Teammates.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="12928.0" y="845.0" curvePoint="false"/>
  <arcpath id="001" x="12928.0" y="876.0" curvePoint="false"/>
- <arcpath id="002" x="13080.0" y="932.0" curvePoint="false"/>
- <arcpath id="003" x="13080.0" y="986.0" curvePoint="false"/>
+ <arcpath id="002" x="12910.0" y="932.0" curvePoint="false"/>
+ <arcpath id="003" x="12910.0" y="986.0" curvePoint="false"/>
  <arcpath id="004" x="13250.0" y="1042.0" curvePoint="false"/>
  <arcpath id="005" x="13250.0" y="1096.0" curvePoint="false"/>
  <arcpath id="006" x="13250.0" y="1152.0" curvePoint="false"/>
@@ -6376,24 +6356,24 @@
 <arc id="NOT_GKHasBall to DistributeBall2Teammates.stop.KickBall" source="NOT_GKHasBall" target="DistributeBall2Teammates.stop.KickBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2734.0" y="2935.0" curvePoint="false"/>
  <arcpath id="001" x="2744.0" y="2912.0" curvePoint="false"/>
- <arcpath id="002" x="2744.0" y="2900.0" curvePoint="false"/>
- <arcpath id="003" x="15715.0" y="2900.0" curvePoint="false"/>
+ <arcpath id="002" x="2744.0" y="2880.0" curvePoint="false"/>
+ <arcpath id="003" x="15715.0" y="2880.0" curvePoint="false"/>
  <arcpath id="004" x="15715.0" y="2856.0" curvePoint="false"/>
  <arcpath id="005" x="15718.0" y="2825.0" curvePoint="false"/>
 </arc>
 <arc id="DistributeBall2Teammates.stop.KickBall to DistributeBall2Teammates.end" source="DistributeBall2Teammates.stop.KickBall" target="DistributeBall2Teammates.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15718.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="15721.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="14800.0" y="2912.0" curvePoint="false"/>
- <arcpath id="003" x="14800.0" y="2966.0" curvePoint="false"/>
+ <arcpath id="002" x="14750.0" y="2912.0" curvePoint="false"/>
+ <arcpath id="003" x="14750.0" y="2966.0" curvePoint="false"/>
  <arcpath id="004" x="14768.0" y="3022.0" curvePoint="false"/>
  <arcpath id="005" x="14768.0" y="3045.0" curvePoint="false"/>
 </arc>
 <arc id="DistributeBall2Teammates.stop.KickBall to NOT_GKHasBall" source="DistributeBall2Teammates.stop.KickBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="15718.0" y="2825.0" curvePoint="false"/>
  <arcpath id="001" x="15715.0" y="2856.0" curvePoint="false"/>
- <arcpath id="002" x="15715.0" y="2900.0" curvePoint="false"/>
- <arcpath id="003" x="2744.0" y="2900.0" curvePoint="false"/>
+ <arcpath id="002" x="15715.0" y="2880.0" curvePoint="false"/>
+ <arcpath id="003" x="2744.0" y="2880.0" curvePoint="false"/>
  <arcpath id="004" x="2744.0" y="2912.0" curvePoint="false"/>
  <arcpath id="005" x="2734.0" y="2935.0" curvePoint="false"/>
 </arc>
@@ -6490,8 +6470,8 @@
 <arc id="GKTask.loop.exit to GKTask.after.loop" source="GKTask.loop.exit" target="GKTask.after.loop"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="12748.0" y="4255.0" curvePoint="false"/>
  <arcpath id="001" x="12751.0" y="4286.0" curvePoint="false"/>
- <arcpath id="002" x="12717.5" y="4342.0" curvePoint="false"/>
- <arcpath id="003" x="12717.5" y="4396.0" curvePoint="false"/>
+ <arcpath id="002" x="12590.0" y="4342.0" curvePoint="false"/>
+ <arcpath id="003" x="12590.0" y="4396.0" curvePoint="false"/>
  <arcpath id="004" x="12608.0" y="4452.0" curvePoint="false"/>
  <arcpath id="005" x="12608.0" y="4475.0" curvePoint="false"/>
 </arc>

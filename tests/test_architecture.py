@@ -30,7 +30,7 @@ ORDER = {
         "explorer", "unbounded", "paths", "timing", "kernel", "index", "bounds", "packing",
     ),
     "gkdsl.net.pnml": ("read", "iso", "pipe", "draft", "values", "xmltree"),
-    "gkdsl.compile.layout": ("engine", "route", "place", "order", "rank", "geometry"),
+    "gkdsl.compile.layout": ("engine", "blocks", "route", "place", "order", "rank", "geometry"),
 }  # fmt: skip
 
 

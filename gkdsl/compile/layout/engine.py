@@ -20,7 +20,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from gkdsl.compile.layout.geometry import HALF
+from gkdsl.compile.layout.blocks import extent, pieces, shelves
+from gkdsl.compile.layout.geometry import HALF, nodes_of
 from gkdsl.compile.layout.order import order
 from gkdsl.compile.layout.place import columns, row_top
 from gkdsl.compile.layout.rank import ranks
@@ -29,6 +30,30 @@ from gkdsl.net.model import Arc, Net
 
 
 def layout(net: Net) -> Net:
+    parts = pieces(net)
+    if len(parts) == 1:
+        return _block(net)
+    laid = [_block(part) for part in parts]
+    shifts = shelves([extent(part) for part in laid])
+    where: dict[str, tuple[float, float]] = {}
+    bends: dict[tuple[str, str], tuple[tuple[float, float], ...]] = {}
+    for part, (dx, dy) in zip(laid, shifts, strict=True):
+        for n in nodes_of(part):
+            assert n.position is not None
+            where[n.id] = (n.position[0] + dx, n.position[1] + dy)
+        for a in part.arcs:
+            bends[(a.source, a.target)] = tuple((x + dx, y + dy) for x, y in a.points)
+    return net.with_nodes(
+        places=tuple(replace(p, position=where[p.id], label_offset=label_offset(p.id))
+                     for p in net.places),
+        transitions=tuple(replace(t, position=where[t.id], label_offset=label_offset(t.id))
+                          for t in net.transitions),
+        arcs=tuple(replace(a, points=bends[(a.source, a.target)]) for a in net.arcs),
+    )
+
+
+def _block(net: Net) -> Net:
+    """One connected piece: rows, order, columns, routes."""
     nodes = [*(p.id for p in net.places), *(t.id for t in net.transitions)]
     if not nodes:
         return net

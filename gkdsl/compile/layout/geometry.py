@@ -31,3 +31,8 @@ def centre(net: Net, node_id: str) -> tuple[float, float]:
     pos = node(net, node_id).position
     assert pos is not None, f"{node_id} has no position"
     return (pos[0] + HALF, pos[1] + HALF)
+
+
+def nodes_of(net: Net) -> list[Place | Transition]:
+    """Places, then transitions: the net's own order."""
+    return [*net.places, *net.transitions]
