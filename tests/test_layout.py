@@ -113,7 +113,9 @@ def test_layout_is_a_function_of_the_net() -> None:
     assert render(layout(net), Format.PIPE) == render(net, Format.PIPE)
 
 
-@pytest.mark.parametrize("model", ["Dekker-PT-010", "Philosophers-PT-000010", "ERK-PT-000001"])
+# small ones: the measures compare every pair of segments
+@pytest.mark.parametrize("model", ["Philosophers-PT-000010", "DoubleExponent-PT-001",
+                                   "ERK-PT-000001"])
 def test_a_net_from_elsewhere_is_laid_out_readably(model: str, tmp_path: Path) -> None:
     """MCC nets carry no gkdsl layers: a plain layered layout, as readable."""
     net = layout(read_pnml(ROOT / "tests" / "data" / "mcc" / f"{model}.pnml"))
