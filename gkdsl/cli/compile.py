@@ -41,7 +41,7 @@ def register(sub: SubParsers) -> None:
     c.add_argument("-o", "--output", type=Path, default=Path("."), help="output directory")
     add_root(c)
     c.add_argument("--format", type=_formats, default=(Format.PIPE, Format.PNML),
-                   help="comma-separated: pipe, pnml, dot (default pipe,pnml)")
+                   help="comma-separated: pipe, pnml, dot, svg (default pipe,pnml)")
     c.add_argument("--layers", action="store_true", help="also write each layer's net")
     c.add_argument("--werror", action="store_true", help="treat warnings as errors")
     add_set_flag(c)
@@ -77,6 +77,7 @@ def _output_argument(args: argparse.Namespace) -> str:
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.cli.output import write_all
     from gkdsl.compile.emit import render as render_net
+    from gkdsl.compile.layout.engine import layout
     from gkdsl.compile.pipeline import compile_spec
 
     try:
@@ -89,7 +90,8 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     assert unit.net is not None and unit.layers is not None
     nets = [(unit.stem, unit.net)]
     if args.layers:
-        nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", n) for n in unit.layers.all()]
+        nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", layout(n))
+                 for n in unit.layers.all()]
     files = {args.output / f"{stem}{fmt.suffix}": render_net(net, fmt)
              for stem, net in nets for fmt in args.format}
     write_all(files, inputs_of(sources, args.spec),

@@ -9,7 +9,7 @@ import os
 import sys
 from collections.abc import Sequence
 
-from gkdsl.cli import analyze, check, compile, explain, fmt, learn, lsp, simulate, sweep
+from gkdsl.cli import analyze, check, compile, draw, explain, fmt, learn, lsp, simulate, sweep
 from gkdsl.cli.common import (
     COMMAND_LINE,
     EXIT_BAD_INPUT,
@@ -23,7 +23,7 @@ from gkdsl.cli.output import json_errors
 from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache, emit
 
 # The commands, in the order `gkdsl --help` lists them.
-COMMANDS = (compile, explain, check, analyze, simulate, sweep, learn, fmt, lsp)
+COMMANDS = (compile, draw, explain, check, analyze, simulate, sweep, learn, fmt, lsp)
 
 
 def build_parser() -> Parser:

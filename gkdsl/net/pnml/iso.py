@@ -14,6 +14,8 @@ from gkdsl.net.pnml.draft import Draft, Ids
 from gkdsl.net.pnml.values import (
     arc_ends,
     bad,
+    iso_bends,
+    name_offset,
     natural,
     node_id_of,
     position_of,
@@ -71,6 +73,7 @@ def _read_iso_page(page: Element, draft: Draft, ids: Ids, depth: int) -> None:
             draft.transitions.append(_iso_transition(node, ids.claim(node)))
         elif node.tag == "arc":
             draft.arcs.append(_iso_arc(node, ids.claim(node)))
+            draft.keep_bends(iso_bends(node))
         elif node.tag in ("referencePlace", "referenceTransition"):
             draft.aliases[ids.claim(node)] = (node.attrs.get("ref", "").strip(), node)
 
@@ -142,6 +145,7 @@ def _iso_place(node: Element, node_id: str) -> Place:
         layer=_layer(extra),
         origin=_origin(extra),
         position=position_of(node),
+        label_offset=name_offset(node),
         capacity=capacity,
     )
 
@@ -178,6 +182,7 @@ def _iso_transition(node: Element, node_id: str) -> Transition:
         origin=_origin(extra),
         position=position_of(node),
         decision=_decision(extra),
+        label_offset=name_offset(node),
     )
 
 

@@ -20,7 +20,9 @@ from gkdsl.net.pnml.values import (
     arc_ends,
     bad,
     boolean,
+    name_offset,
     natural,
+    pipe_bends,
     position_of,
     rate_of,
     shown,
@@ -115,6 +117,7 @@ def read_pipe(net: Element, file: str) -> Net:
                 functional[transition.id] = dependent
         elif node.tag == "arc":
             draft.arcs.append(_pipe_arc(node, ids.claim(node), tokens))
+            draft.keep_bends(pipe_bends(node))
     result = draft.net(net.attrs.get("id", "").strip() or Path(file).stem, "pipe", file)
     return _apply_functional(result, functional)
 
@@ -142,6 +145,7 @@ def _pipe_place(node: Element, node_id: str, tokens: _TokenCounts) -> Place:
         label=name[0] if name and name[0] else node_id,
         initial=initial,
         position=position_of(node),
+        label_offset=name_offset(node),
         capacity=limit,
     )
 
@@ -169,6 +173,7 @@ def _pipe_transition(
         priority=natural(priority[0], priority[1], "priority") if priority else 1,
         server=server if kind is Kind.EXPONENTIAL else Server.SINGLE,
         position=position_of(node),
+        label_offset=name_offset(node),
     )
     return transition, dependent
 
