@@ -8,11 +8,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import StrEnum
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from gkdsl.net.model import Net
 from gkdsl.source.span import Span
+
+if TYPE_CHECKING:  # numpy only for the annotations: `check` registers its flags from
+    import numpy as np  # this module, and must not pay numpy's import to do so
 
 
 class Semantics(StrEnum):

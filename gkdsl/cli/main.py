@@ -38,6 +38,11 @@ def build_parser() -> Parser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args_list = list(sys.argv[1:] if argv is None else argv)
+    if args_list == ["--version"]:  # answered before any command module is even registered
+        from gkdsl import __version__
+
+        print(f"gkdsl {__version__}")
+        return EXIT_OK
     sources = SourceCache()
     sources.add(COMMAND_LINE, " ".join(["gkdsl", *args_list]))
     Parser.argv = args_list

@@ -10,13 +10,13 @@ from __future__ import annotations
 import json
 from enum import StrEnum
 from functools import cache
-from xml.sax.saxutils import escape, quoteattr
-
-from jinja2 import Environment, PackageLoader, StrictUndefined
-from markupsafe import Markup
+from typing import TYPE_CHECKING
 
 from gkdsl.net.build import safe_id
 from gkdsl.net.model import Layer, Net, Origin, Place, Server, Transition
+
+if TYPE_CHECKING:  # jinja2 is imported when a net is rendered, not when `compile` registers
+    from jinja2 import Environment
 
 
 class Format(StrEnum):
@@ -43,6 +43,8 @@ def _pipe_rate(t: Transition, net: Net) -> str:
 
 
 def _origin(origin: Origin) -> str:
+    from xml.sax.saxutils import escape, quoteattr  # it imports urllib.request: not at start-up
+
     attrs = ""
     if origin.span is not None:
         s = origin.span
@@ -57,6 +59,8 @@ def _dotid(text: str) -> str:
 
 @cache
 def _env() -> Environment:
+    from jinja2 import Environment, PackageLoader, StrictUndefined
+
     env = Environment(loader=PackageLoader("gkdsl.compile", "templates"), autoescape=False,
                       undefined=StrictUndefined, trim_blocks=True, lstrip_blocks=True,
                       keep_trailing_newline=True)
@@ -68,6 +72,8 @@ def _env() -> Environment:
 @cache
 def _xml_env() -> Environment:
     """The XML templates escape every value; origins are already markup."""
+    from markupsafe import Markup
+
     env = _env().overlay(autoescape=True)
     env.filters["origin"] = lambda o: Markup(_origin(o))
     return env

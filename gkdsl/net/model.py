@@ -12,10 +12,12 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from functools import cached_property
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from gkdsl.source.span import Span
+
+if TYPE_CHECKING:  # imported where the matrices are built, so reading a net stays cheap
+    import numpy as np
 
 
 class Kind(StrEnum):
@@ -128,9 +130,13 @@ class Net:
     # -- dense views for the analysers -------------------------------------
     @cached_property
     def initial_marking(self) -> np.ndarray:
+        import numpy as np
+
         return np.array([p.initial for p in self.places], dtype=np.int64)
 
     def _matrix(self, wanted: Iterable[Arc], into_transition: bool) -> np.ndarray:
+        import numpy as np
+
         m = np.zeros((len(self.transitions), len(self.places)), dtype=np.int64)
         for arc in wanted:
             if into_transition:
@@ -158,6 +164,8 @@ class Net:
     @cached_property
     def inhibit(self) -> np.ndarray:
         """inhibit[t, p] = k > 0: t is disabled while p holds k tokens or more."""
+        import numpy as np
+
         m = np.zeros((len(self.transitions), len(self.places)), dtype=np.int64)
         for arc in self.arcs:
             if arc.inhibitor:
