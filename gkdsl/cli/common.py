@@ -20,6 +20,7 @@ from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache
 from gkdsl.source.span import Span
 
 if TYPE_CHECKING:
+    from gkdsl.analysis.fanout import Workers
     from gkdsl.analysis.graph import Condition
     from gkdsl.net.model import Net
 
@@ -190,6 +191,22 @@ def add_set_flag(parser: argparse.ArgumentParser) -> None:
 def add_max_states(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-states", type=positive_int, default=10_000_000,
                         help="stop with exit 2 past this many markings (default 10,000,000)")
+
+
+def add_worker_flags(parser: argparse.ArgumentParser, what: str) -> None:
+    """--jobs and --scheduler, for the commands whose runs are independent."""
+    parser.add_argument("--jobs", type=positive_int, default=None, metavar="N",
+                        help=f"local processes sharing the {what} (default: the cores); "
+                        "the figures do not depend on it")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help=f"run the {what} on this Dask cluster instead, e.g. "
+                        "tcp://host:8786 (needs the dask extra)")
+
+
+def workers_of(args: argparse.Namespace) -> Workers:
+    from gkdsl.analysis.fanout import Workers, default_jobs
+
+    return Workers(args.jobs or default_jobs(), args.scheduler)
 
 
 def add_target_arguments(c: argparse.ArgumentParser) -> None:

@@ -10,11 +10,13 @@ from gkdsl.cli.common import (
     EXIT_OK,
     SubParsers,
     add_target_arguments,
+    add_worker_flags,
     argv_span,
     default_measures,
     horizon,
     load_net,
     runs_of,
+    workers_of,
 )
 from gkdsl.source.diagnostics import SourceCache
 
@@ -28,6 +30,7 @@ def register(sub: SubParsers) -> None:
                    help="simulated time per run (default 1000)")
     c.add_argument("--measure", action="append", metavar="M", help="as for analyze")
     c.add_argument("--format", choices=["text", "json"], default="text")
+    add_worker_flags(c, "batches of runs")
     c.set_defaults(handler=run)
 
 
@@ -40,8 +43,9 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     until = args.horizon or DEFAULT_HORIZON
-    estimates = estimate(net, measures, args.runs, args.seed, until)
-    whole = simulate(net, args.runs, until, args.seed, warmup=until / 2)
+    workers = workers_of(args)
+    estimates = estimate(net, measures, args.runs, args.seed, until, workers)
+    whole = simulate(net, args.runs, until, args.seed, warmup=until / 2, workers=workers)
     if args.format == "json":
         print(json.dumps({
             "target": str(args.target), "net": net.name, "runs": args.runs,

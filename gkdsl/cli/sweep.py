@@ -5,24 +5,21 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from gkdsl.cli.common import (
     EXIT_OK,
     SubParsers,
     add_target_arguments,
+    add_worker_flags,
     argv_span,
     cli_error,
     default_measures,
     horizon,
     load_net,
     runs_of,
+    workers_of,
 )
 from gkdsl.source.diagnostics import GkError, SourceCache
-
-if TYPE_CHECKING:
-    from gkdsl.analysis.quantitative.measures import Measure
-    from gkdsl.net.model import Net
 
 
 def _weight_range(text: str) -> tuple[float, ...]:
@@ -70,15 +67,16 @@ def register(sub: SubParsers) -> None:
                    help="simulated time per run (default 1000)")
     c.add_argument("-o", "--output", type=Path, help="write the CSV here too")
     c.add_argument("--plot", type=Path, help="write a PNG plot here (needs matplotlib)")
+    add_worker_flags(c, "points of the sweep")
     c.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.analysis.quantitative.estimate import within_horizon
-    from gkdsl.analysis.quantitative.exact import ExactModel
     from gkdsl.analysis.quantitative.measures import parse_measure
     from gkdsl.analysis.quantitative.sweep import (
-        SweepRow,
+        SweepPoint,
+        measure_points,
         options_of,
         plot_png,
         to_csv,
@@ -98,19 +96,17 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     horizon_measures = [within_horizon(m, args.horizon) for m in measures]
-    rows = []
+    points = []
     for w in args.weights:
         weights = weights_at(options, swept, w, fixed)
         if any(v < -1e-12 for v in weights.values()):
             raise GkError(cli_error(f"the fixed weights leave {1 - w - sum(fixed.values()):g} "
                                     f"for the other options at {swept}={w:g}", "--fix"))
-        point = with_choice_weights(net, args.choice, weights)
-        model = ExactModel(point, args.max_states)
-        exact = tuple(model.value(m).value for m in measures)
-        simulated = _simulated(point, measures, args) if args.runs else ()
-        within = tuple(model.value(h).value if h is not None else None
-                       for h in horizon_measures) if args.runs else ()
-        rows.append(SweepRow(w, tuple(weights.items()), exact, simulated, within))
+        points.append(SweepPoint(w, tuple(weights.items()),
+                                 with_choice_weights(net, args.choice, weights),
+                                 tuple(measures), tuple(horizon_measures), args.max_states,
+                                 args.runs, args.seed, args.horizon))
+    rows = measure_points(points, workers_of(args))
     text = to_csv(args.choice, swept, [m.text for m in measures], rows)
     files: dict[Path, str | bytes] = {}
     if args.output is not None:
@@ -125,11 +121,3 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     write_all(files)
     print(text, end="")
     return EXIT_OK
-
-
-def _simulated(net: Net, measures: list[Measure], args: argparse.Namespace
-               ) -> tuple[tuple[float, float, float], ...]:
-    from gkdsl.analysis.quantitative.estimate import estimate
-
-    return tuple((e.mean, e.low, e.high)
-                 for e in estimate(net, measures, args.runs, args.seed, args.horizon))

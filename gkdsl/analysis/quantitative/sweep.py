@@ -15,6 +15,8 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
+from gkdsl.analysis.fanout import SERIAL, Workers, fan_out
+from gkdsl.analysis.quantitative.measures import Measure
 from gkdsl.net.model import Net
 from gkdsl.source.diagnostics import error
 
@@ -83,6 +85,42 @@ class SweepRow:
     # The exact figure the simulation estimates, where it differs from ``exact``:
     # P(C within horizon) for P(ever C), since a run stops at the horizon.
     exact_simulated: tuple[float | None, ...] = ()
+
+
+@dataclass(frozen=True)
+class SweepPoint:
+    """One point of a sweep, a task of its own: the net at these weights, measured
+    exactly and, with ``runs``, by simulation (every point from the same seed, so
+    that the points differ by their weights, not by their random numbers)."""
+
+    weight: float
+    weights: tuple[tuple[str, float], ...]
+    net: Net
+    measures: tuple[Measure, ...]
+    within: tuple[Measure | None, ...]  # exact counterparts of the simulated figures
+    max_states: int
+    runs: int
+    seed: int
+    horizon: float | None
+
+
+def measure_point(point: SweepPoint) -> SweepRow:
+    from gkdsl.analysis.quantitative.estimate import estimate
+    from gkdsl.analysis.quantitative.exact import ExactModel
+
+    model = ExactModel(point.net, point.max_states)
+    exact = tuple(model.value(m).value for m in point.measures)
+    if not point.runs:
+        return SweepRow(point.weight, point.weights, exact, ())
+    simulated = tuple((e.mean, e.low, e.high) for e in
+                      estimate(point.net, point.measures, point.runs, point.seed, point.horizon))
+    within = tuple(model.value(h).value if h is not None else None for h in point.within)
+    return SweepRow(point.weight, point.weights, exact, simulated, within)
+
+
+def measure_points(points: Sequence[SweepPoint], workers: Workers = SERIAL) -> list[SweepRow]:
+    """The rows of a sweep, in order, the points shared among ``workers``."""
+    return fan_out(measure_point, points, workers)
 
 
 def to_csv(choice: str, swept: str, measures: Sequence[str], rows: Sequence[SweepRow]) -> str:

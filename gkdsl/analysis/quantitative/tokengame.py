@@ -10,6 +10,11 @@ All runs advance together: each step updates every run that is still going, with
 enabledness computed for all of them at once from the net's dense matrices, so the
 Python loop runs once per firing of the busiest run, not once per firing overall.
 Seeded with a numpy Generator, so a given seed gives the same figures every time.
+
+The runs go in batches of ``BATCH``, each with its own generator seeded from the
+seed and the batch's index (the first batch from the seed alone), so that batches
+can run on other processes (:mod:`gkdsl.analysis.fanout`) and the figures stay the
+same whatever the number of workers.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ from statistics import NormalDist
 
 import numpy as np
 
+from gkdsl.analysis.fanout import SERIAL, Workers, fan_out
 from gkdsl.analysis.graph import Condition
 from gkdsl.net.model import Net, Server
 from gkdsl.source.diagnostics import error
@@ -58,6 +64,9 @@ class Simulation:
     firings: int  # total over all runs, including those before warmup
 
 
+BATCH = 500  # runs per task: large enough to keep the steps vectorised, small enough to share
+
+
 def simulate(
     net: Net,
     runs: int = 100,
@@ -67,22 +76,68 @@ def simulate(
     warmup: float = 0.0,
     confidence: float = 0.95,
     max_immediate: int = 100_000,
+    workers: Workers = SERIAL,
 ) -> Simulation:
     """Simulate ``runs`` runs of ``net`` up to time ``horizon``.
 
     ``max_immediate`` consecutive immediate firings in one run without time
-    passing are taken as a timeless trap (GK504).
+    passing are taken as a timeless trap (GK504). ``workers`` share the batches.
     """
     _check_arguments(runs, horizon, warmup, confidence, max_immediate)
-    game = _Game(net, condition)
-    state = _Runs(net, runs, game.holds(np.tile(net.initial_marking, (runs, 1))))
-    rng = np.random.default_rng(seed)
+    sizes = [min(BATCH, runs - start) for start in range(0, runs, BATCH)]
+    batches = [_Batch(net, size, horizon, seed, index, condition, warmup, max_immediate)
+               for index, size in enumerate(sizes)]
+    samples = _Samples.joined(fan_out(_run_batch, batches, workers))
+    return _summarise(net, samples, horizon, warmup, confidence, condition is not None)
+
+
+@dataclass(frozen=True)
+class _Batch:
+    """One task: ``runs`` runs with the generator of batch ``index``."""
+
+    net: Net
+    runs: int
+    horizon: float
+    seed: int
+    index: int
+    condition: Condition | None
+    warmup: float
+    max_immediate: int
+
+
+@dataclass(frozen=True)
+class _Samples:
+    """What the runs measured, one row per run (the estimates are made from these)."""
+
+    token_time: np.ndarray
+    holds_time: np.ndarray
+    fired: np.ndarray
+    reached: np.ndarray
+    firings: int
+
+    @staticmethod
+    def joined(parts: list[_Samples]) -> _Samples:
+        return _Samples(np.concatenate([p.token_time for p in parts]),
+                        np.concatenate([p.holds_time for p in parts]),
+                        np.concatenate([p.fired for p in parts]),
+                        np.concatenate([p.reached for p in parts]),
+                        sum(p.firings for p in parts))
+
+
+def _run_batch(batch: _Batch) -> _Samples:
+    net = batch.net
+    game = _Game(net, batch.condition)
+    state = _Runs(net, batch.runs, game.holds(np.tile(net.initial_marking, (batch.runs, 1))))
+    # The first batch keeps the plain seed, so a run of at most BATCH runs gives the
+    # figures it gave before runs were batched.
+    rng = np.random.default_rng(batch.seed if batch.index == 0 else [batch.seed, batch.index])
     while True:
-        active = np.flatnonzero(state.clock < horizon)
+        active = np.flatnonzero(state.clock < batch.horizon)
         if active.size == 0:
             break
-        _step(game, state, active, rng, horizon, warmup, max_immediate)
-    return _summarise(net, state, horizon, warmup, confidence, condition is not None)
+        _step(game, state, active, rng, batch.horizon, batch.warmup, batch.max_immediate)
+    return _Samples(state.token_time, state.holds_time, state.fired, state.reached,
+                    state.firings)
 
 
 def _check_arguments(
@@ -283,13 +338,15 @@ def _trap(game: _Game, state: _Runs, run: int, limit: int) -> Exception:
 
 
 def _summarise(
-    net: Net, state: _Runs, horizon: float, warmup: float, confidence: float, has_condition: bool
+    net: Net, samples: _Samples, horizon: float, warmup: float, confidence: float,
+    has_condition: bool
 ) -> Simulation:
     z = NormalDist().inv_cdf(0.5 + confidence / 2)
     span = horizon - warmup
-    tokens = tuple(_normal(state.token_time[:, p] / span, z) for p in range(len(net.places)))
-    throughput = tuple(_normal(state.fired[:, t] / span, z) for t in range(len(net.transitions)))
-    runs = state.clock.shape[0]
+    tokens = tuple(_normal(samples.token_time[:, p] / span, z) for p in range(len(net.places)))
+    throughput = tuple(_normal(samples.fired[:, t] / span, z)
+                       for t in range(len(net.transitions)))
+    runs = samples.reached.shape[0]
     return Simulation(
         runs=runs,
         horizon=horizon,
@@ -297,9 +354,9 @@ def _summarise(
         confidence=confidence,
         tokens=tokens,
         throughput=throughput,
-        probability=_normal(state.holds_time / span, z) if has_condition else None,
-        reach=_wilson(int(state.reached.sum()), runs, z) if has_condition else None,
-        firings=state.firings,
+        probability=_normal(samples.holds_time / span, z) if has_condition else None,
+        reach=_wilson(int(samples.reached.sum()), runs, z) if has_condition else None,
+        firings=samples.firings,
     )
 
 
