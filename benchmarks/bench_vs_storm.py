@@ -51,16 +51,20 @@ class Run:
     note: str = ""
 
 
-def _env() -> dict[str, str]:
+def _env(root: Path) -> dict[str, str]:
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(root), env.get("PYTHONPATH")]))
     return env
 
 
-def _run(argv: list[str], timeout: float) -> tuple[float, float, int, str]:
-    """Wall seconds, peak resident MB, exit status and stdout of one child process."""
+_ROOT = [ROOT]  # the checkout whose gkdsl is measured (--gkdsl), this one by default
+
+
+def _run(argv: list[str], timeout: float, root: Path = ROOT) -> tuple[float, float, int, str]:
+    """Wall seconds, peak resident MB, exit status and stdout of one child process
+    that imports gkdsl from the checkout ``root``."""
     start = time.perf_counter()
-    proc = subprocess.Popen(argv, env=_env(), stdout=subprocess.PIPE,
+    proc = subprocess.Popen(argv, env=_env(root), stdout=subprocess.PIPE,
                             stderr=subprocess.DEVNULL, text=True)
     timer = threading.Timer(timeout, proc.kill)
     timer.start()
@@ -78,7 +82,7 @@ def _run(argv: list[str], timeout: float) -> tuple[float, float, int, str]:
 def gkdsl(net: Path, max_states: int, timeout: float) -> Run:
     argv = [sys.executable, "-c", _ENTRY, "check", str(net), "--semantics", "pt",
             "--format", "json", "--max-states", str(max_states)]
-    seconds, peak, code, out = _run(argv, timeout)
+    seconds, peak, code, out = _run(argv, timeout, _ROOT[0])
     try:
         report = json.loads(out)
         report = report[0] if isinstance(report, list) else report
@@ -161,8 +165,11 @@ def main() -> int:
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--max-states", type=int, default=50_000_000)
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per process")
+    ap.add_argument("--gkdsl", type=Path, default=ROOT, metavar="CHECKOUT",
+                    help="measure the gkdsl of this checkout (default: this one)")
     ap.add_argument("--storm-child", type=Path, help=argparse.SUPPRESS)
     args = ap.parse_args()
+    _ROOT[0] = args.gkdsl.resolve()
     if args.storm_child is not None:
         storm_child(args.storm_child)
         return 0

@@ -32,6 +32,7 @@ from gkdsl.analysis.qualitative.invariants import (
     t_semiflows,
 )
 from gkdsl.analysis.qualitative.properties import (
+    Analysis,
     Bounds,
     DeadMarking,
     DeadMarkings,
@@ -162,14 +163,15 @@ def run_check(target: CheckTarget, semantics: Semantics = Semantics.GSPN,
     started = time.perf_counter()
     net = target.net
     graph = build_graph(net, semantics, max_states, progress)
-    dead = dead_markings(graph, target.terminals, limit=REPORTED_DEAD_MARKINGS)
-    live = liveness(graph)
-    rev = reversibility(graph)
-    results = evaluate(graph, target.properties, target.terminals)
+    analysis = Analysis(graph)  # the tree and the components, computed once for all checks
+    dead = dead_markings(analysis, target.terminals, limit=REPORTED_DEAD_MARKINGS)
+    live = liveness(analysis)
+    rev = reversibility(analysis)
+    results = evaluate(analysis, target.properties, target.terminals)
     claims = tuple((c, check_invariant(net, dict(c.weights))) for c in target.claims)
     vanishing = int(np.count_nonzero(graph.vanishing))
     shown = tuple(describe_marking(net, d.marking) for d in (*dead.deadlocks, *dead.terminal))
-    traps = timeless_traps(graph) if semantics is Semantics.GSPN else ()
+    traps = timeless_traps(analysis) if semantics is Semantics.GSPN else ()
     return CheckReport(
         target=target, semantics=semantics, states=graph.states, edges=graph.edges,
         tangible=graph.states - vanishing, vanishing=vanishing, bounds=bounds(graph),
@@ -182,23 +184,19 @@ def run_check(target: CheckTarget, semantics: Semantics = Semantics.GSPN,
     )
 
 
-def timeless_traps(graph: ReachabilityGraph
+def timeless_traps(of: ReachabilityGraph | Analysis
                    ) -> tuple[tuple[str, tuple[int, ...], tuple[str, ...]], ...]:
     """Bottom strongly connected components made only of vanishing markings: once
     there, immediate transitions fire forever and time never passes."""
-    from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import connected_components
-
     from gkdsl.analysis.statespace.paths import shortest_path
 
-    n = graph.states
-    if n == 0 or not graph.vanishing.any():
+    analysis = of if isinstance(of, Analysis) else Analysis(of)
+    graph = analysis.graph
+    if graph.states == 0 or not graph.vanishing.any():
         return ()
-    adjacency = csr_matrix((np.ones(graph.edges), (graph.src, graph.dst)), shape=(n, n))
-    count, labels = connected_components(adjacency, directed=True, connection="strong")
-    leaves = np.zeros(count, dtype=bool)
-    crossing = labels[graph.src] != labels[graph.dst]
-    leaves[labels[graph.src[crossing]]] = True
+    components = analysis.components
+    count, labels = components.count, components.labels
+    leaves = ~components.bottom
     has_edge = np.zeros(count, dtype=bool)
     has_edge[labels[graph.src]] = True
     all_vanishing = np.ones(count, dtype=bool)

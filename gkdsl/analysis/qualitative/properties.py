@@ -129,16 +129,31 @@ class _Tree:
 
 
 def _adjacency(graph: ReachabilityGraph) -> csr_matrix:
+    """The edges as a CSR matrix of float64 weights with int32 indices: what scipy's
+    graph routines work on, so that they do not convert a copy of their own."""
     n = graph.states
-    ones = np.ones(graph.edges, dtype=np.int8)
-    return csr_matrix((ones, (graph.src, graph.dst)), shape=(n, n))
+    index = np.int32 if max(n, graph.edges) < 2**31 else np.int64
+    indptr = np.zeros(n + 1, dtype=index)
+    np.cumsum(np.bincount(graph.src, minlength=n), out=indptr[1:])
+    if graph.edges and not bool(np.all(graph.src[1:] >= graph.src[:-1])):
+        # build_graph lists edges by source; a graph made elsewhere may not
+        order = np.argsort(graph.src, kind="stable")
+        indices = graph.dst[order].astype(index)
+    else:
+        indices = graph.dst.astype(index)
+    return csr_matrix((np.ones(graph.edges), indices, indptr), shape=(n, n))
 
 
-def _components(graph: ReachabilityGraph) -> _Components:
-    count, labels = connected_components(_adjacency(graph), directed=True, connection="strong")
-    leaving = labels[graph.src] != labels[graph.dst]
+def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -> _Components:
+    """Strongly connected components (scipy's, linear in states and edges) and which of
+    them are bottom ones."""
+    if adjacency is None:
+        adjacency = _adjacency(graph)
+    count, labels = connected_components(adjacency, directed=True, connection="strong")
+    source_label = labels[graph.src]
+    leaving = source_label != labels[graph.dst]
     bottom = np.ones(count, dtype=bool)
-    bottom[labels[graph.src[leaving]]] = False
+    bottom[source_label[leaving]] = False
     return _Components(labels, int(count), bottom)
 
 
@@ -168,8 +183,10 @@ def _tree_edges(graph: ReachabilityGraph, parent: np.ndarray) -> np.ndarray:
     return via
 
 
-class _Analysis:
-    """Computes each piece of structure once, when a property first needs it."""
+class Analysis:
+    """The structure the properties share (BFS tree, components, out-degrees) for one
+    graph, each piece computed once, when a property first needs it: pass one
+    Analysis to every check of the same graph instead of the graph itself."""
 
     def __init__(self, graph: ReachabilityGraph) -> None:
         self.graph = graph
@@ -179,12 +196,23 @@ class _Analysis:
         return _tree(self.graph)
 
     @cached_property
+    def adjacency(self) -> csr_matrix:
+        return _adjacency(self.graph)
+
+    @cached_property
     def components(self) -> _Components:
-        return _components(self.graph)
+        return _components(self.graph, self.adjacency)
 
     @cached_property
     def out_degree(self) -> np.ndarray:
         return np.bincount(self.graph.src, minlength=self.graph.states)
+
+
+_Analysis = Analysis
+
+
+def _analysis(of: ReachabilityGraph | Analysis) -> Analysis:
+    return of if isinstance(of, Analysis) else Analysis(of)
 
 
 # -- bounds and stability ------------------------------------------------------------
@@ -247,7 +275,8 @@ def _any_of(graph: ReachabilityGraph, conditions: Iterable[Condition]) -> np.nda
 
 
 def dead_markings(
-    graph: ReachabilityGraph, terminal: Sequence[Condition] = (), limit: int | None = None
+    graph: ReachabilityGraph | Analysis, terminal: Sequence[Condition] = (),
+    limit: int | None = None
 ) -> DeadMarkings:
     """Markings without a successor, each with a shortest firing sequence to it.
 
@@ -255,7 +284,7 @@ def dead_markings(
     (the task finished), the others are deadlocks. With ``limit``, only that many of
     each kind get a record (those nearest the initial marking); the counts are exact.
     """
-    return _dead_markings(_Analysis(graph), terminal, limit)
+    return _dead_markings(_analysis(graph), terminal, limit)
 
 
 def _dead_markings(
@@ -291,23 +320,37 @@ def _records(
 # -- liveness and reversibility ----------------------------------------------------------
 
 
-def liveness(graph: ReachabilityGraph) -> Liveness:
-    return _liveness(_Analysis(graph))
+def liveness(graph: ReachabilityGraph | Analysis) -> Liveness:
+    return _liveness(_analysis(graph))
 
 
 def _live_mask(analysis: _Analysis) -> np.ndarray:
-    """(transitions,) bool: t labels an edge inside every bottom component."""
+    """(transitions,) bool: t labels an edge inside every bottom component.
+
+    Marked in a (bottom components x transitions) table of flags, linear in the
+    edges, rather than by sorting the (component, transition) pairs; only a table
+    too large for memory falls back to the sort."""
     graph, components = analysis.graph, analysis.components
-    bottoms = int(components.bottom.sum())
+    transitions = len(graph.net.transitions)
+    bottom_ids = np.flatnonzero(components.bottom)
     inside = components.bottom[components.labels[graph.src]]
-    pairs = np.unique(
-        components.labels[graph.src[inside]].astype(np.int64) * len(graph.net.transitions)
-        + graph.transition[inside].astype(np.int64)
-    )
-    per_transition = np.bincount(
-        pairs % max(len(graph.net.transitions), 1), minlength=len(graph.net.transitions)
-    )
-    return per_transition == bottoms
+    if bottom_ids.size == 0 or transitions == 0:
+        return np.zeros(transitions, dtype=bool)
+    rank = np.full(components.count, -1, dtype=np.int64)  # bottom components as 0..b-1
+    rank[bottom_ids] = np.arange(bottom_ids.size)
+    which = rank[components.labels[graph.src[inside]]]
+    fired = graph.transition[inside]
+    if which.size < bottom_ids.size:  # then some bottom component has no edge: a dead state
+        return np.zeros(transitions, dtype=bool)
+    if bottom_ids.size * transitions <= _LIVE_TABLE:
+        table = np.zeros((bottom_ids.size, transitions), dtype=bool)
+        table[which, fired] = True
+        return np.asarray(table.all(axis=0))
+    pairs = np.unique(which * transitions + fired.astype(np.int64))
+    return np.bincount(pairs % transitions, minlength=transitions) == bottom_ids.size
+
+
+_LIVE_TABLE = 1 << 26  # flags (bytes) in the component x transition table
 
 
 def _liveness(analysis: _Analysis) -> Liveness:
@@ -327,8 +370,8 @@ def _liveness(analysis: _Analysis) -> Liveness:
     )
 
 
-def reversibility(graph: ReachabilityGraph) -> Reversibility:
-    components = _components(graph)
+def reversibility(graph: ReachabilityGraph | Analysis) -> Reversibility:
+    components = _analysis(graph).components
     bottoms = np.flatnonzero(components.bottom)
     home = np.flatnonzero(components.labels == bottoms[0]) if bottoms.size == 1 else None
     return Reversibility(components.count == 1, components.count, home)
@@ -338,12 +381,12 @@ def reversibility(graph: ReachabilityGraph) -> Reversibility:
 
 
 def evaluate(
-    graph: ReachabilityGraph,
+    graph: ReachabilityGraph | Analysis,
     properties: Sequence[NetProperty],
     terminal: Sequence[Condition] = (),
 ) -> tuple[PropertyResult, ...]:
     """Check each declared property on the graph; the graph must be complete."""
-    analysis = _Analysis(graph)
+    analysis = _analysis(graph)
     return tuple(_check(analysis, prop, terminal) for prop in properties)
 
 
