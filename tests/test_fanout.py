@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 from util import run_gkdsl
@@ -21,6 +22,9 @@ SWEEP = ("sweep", "specs/goalkeeper.gk", "--root", "LeaveGoal", "--choice", "Kic
 # more runs than one batch, so that the batches really are shared out
 SIMULATE = ("simulate", "specs/goalkeeper.gk", "--root", "LeaveGoal", "--runs",
             str(2 * tokengame.BATCH + 7), "--horizon", "40", "--format", "json")
+
+LEARN = ("learn", "specs/goalkeeper.gk", "--repeats", "3", "--episodes", "1500", "--runs", "400",
+         "--format", "json")
 
 
 @pytest.fixture(scope="module")
@@ -42,11 +46,19 @@ def _outputs(command: tuple[str, ...], scheduler: str) -> list[str]:
     return out
 
 
-@pytest.mark.parametrize("command", [SWEEP, SIMULATE], ids=["sweep", "simulate"])
+@pytest.mark.parametrize("command", [SWEEP, SIMULATE, LEARN], ids=["sweep", "simulate", "learn"])
 def test_same_figures_whatever_the_workers(command: tuple[str, ...], scheduler: str) -> None:
     one, two, dask = _outputs(command, scheduler)
     assert one == two == dask
     assert one.strip()
+
+
+def test_learn_quotes_the_command_without_where_it_ran(tmp_path: Path) -> None:
+    out = tmp_path / "learned.gk"
+    result = run_gkdsl(*LEARN[:-2], "--jobs", "2", "-o", out)
+    assert result.returncode == 0, result.stderr
+    header = out.read_text(encoding="utf-8")
+    assert "--repeats 3" in header and "--jobs" not in header
 
 
 def _square_and_tag(x: int, tag: str) -> tuple[int, str]:

@@ -203,6 +203,20 @@ def add_worker_flags(parser: argparse.ArgumentParser, what: str) -> None:
                         "tcp://host:8786 (needs the dask extra)")
 
 
+def without_worker_flags(args: Sequence[str]) -> list[str]:
+    """The arguments less --jobs and --scheduler (and their values)."""
+    out: list[str] = []
+    skip = False
+    for a in args:
+        if skip:
+            skip = False
+        elif a in ("--jobs", "--scheduler"):
+            skip = True
+        elif not a.startswith(("--jobs=", "--scheduler=")):
+            out.append(a)
+    return out
+
+
 def workers_of(args: argparse.Namespace) -> Workers:
     from gkdsl.analysis.fanout import Workers, default_jobs
 

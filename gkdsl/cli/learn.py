@@ -25,6 +25,7 @@ from gkdsl.cli.common import (
     SubParsers,
     add_max_states,
     add_set_flag,
+    add_worker_flags,
     argv,
     argv_span,
     bound,
@@ -32,6 +33,8 @@ from gkdsl.cli.common import (
     flag_condition,
     load_net,
     positive_int,
+    without_worker_flags,
+    workers_of,
 )
 from gkdsl.source.diagnostics import GkError, SourceCache
 
@@ -108,6 +111,7 @@ def register(sub: SubParsers) -> None:
                    help="write the spec with the learned weights here")
     c.add_argument("--format", choices=["text", "json"], default="text")
     add_max_states(c)
+    add_worker_flags(c, "repeats")
     c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
     c.set_defaults(handler=run)
 
@@ -138,8 +142,10 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
         epsilon=args.epsilon, seed=args.seed, max_steps=args.max_steps,
         curve_every=args.curve_every, temperature=args.temperature, runs=args.runs,
         min_weight=args.min_weight)
-    report = learn_unit(unit, settings, command_line(argv()), goal, args.max_states,
-                        args.output)
+    # The report and the written spec quote the command, less where it ran: they are
+    # the same whatever the workers.
+    report = learn_unit(unit, settings, command_line(without_worker_flags(argv())), goal,
+                        args.max_states, args.output, workers_of(args))
     if args.output is not None:
         assert report.spec_text is not None
         write_all({args.output: report.spec_text})

@@ -6,7 +6,8 @@ Q-learning, equation (3) of the paper, on the decision MDP (:mod:`gkdsl.analysis
 tie-breaking, Q starting at zero; each episode samples the *same* MDP: the next
 decision marking (or the end) is drawn from the exact distribution the MDP holds
 (much faster than playing the token game, and the same process). Repeats use
-independent streams spawned from one seed (numpy Generator); the Q-tables are
+independent streams spawned from one seed (numpy Generator), one per repeat
+whichever process runs it (:mod:`gkdsl.analysis.fanout`); the Q-tables are
 averaged and the learned policy is greedy on the average, ties going to the
 option the spec weights most.
 """
@@ -20,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gkdsl.analysis.fanout import SERIAL, Workers, fan_out
 from gkdsl.analysis.learning.mdp import DecisionMDP
 from gkdsl.analysis.learning.policy import greedy
 from gkdsl.analysis.learning.settings import Settings
@@ -119,19 +121,35 @@ def _q_run(tables: _Tables, mdp: DecisionMDP, s: Settings, rng: np.random.Genera
     return q, updates, snapshots, truncated, steps
 
 
-def q_learning(mdp: DecisionMDP, settings: Settings) -> Learning:
-    """``settings.repeats`` independent runs, seeded from one SeedSequence."""
+@dataclass(frozen=True)
+class _Repeat:
+    """One repeat as a task: everything it reads, and its own stream."""
+
+    tables: _Tables
+    mdp: DecisionMDP
+    settings: Settings
+    stream: np.random.SeedSequence
+    checkpoints: tuple[int, ...]
+
+
+def _repeat(task: _Repeat) -> tuple[list[float], list[int], list[np.ndarray], int, int]:
+    return _q_run(task.tables, task.mdp, task.settings, np.random.default_rng(task.stream),
+                  task.checkpoints)
+
+
+def q_learning(mdp: DecisionMDP, settings: Settings, workers: Workers = SERIAL) -> Learning:
+    """``settings.repeats`` independent runs, seeded from one SeedSequence, shared
+    among ``workers``."""
     started = time.perf_counter()
     tables = _tables(mdp)
     every = settings.curve_every
     checkpoints = tuple(sorted({*range(every, settings.episodes + 1, every), settings.episodes}))
     streams = np.random.SeedSequence(settings.seed).spawn(settings.repeats)
+    tasks = [_Repeat(tables, mdp, settings, stream, checkpoints) for stream in streams]
     q_all, snaps = [], []
     updates = np.zeros(mdp.rows, dtype=np.int64)
     truncated = steps = 0
-    for stream in streams:
-        q, up, snapshots, cut, taken = _q_run(tables, mdp, settings,
-                                              np.random.default_rng(stream), checkpoints)
+    for q, up, snapshots, cut, taken in fan_out(_repeat, tasks, workers):
         q_all.append(q)
         snaps.append(np.array(snapshots))
         updates += np.array(up, dtype=np.int64)

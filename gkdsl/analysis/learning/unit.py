@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from gkdsl.analysis.fanout import SERIAL, Workers
 from gkdsl.analysis.graph import Condition
 from gkdsl.analysis.learning.mdp import ChoicePoint, DecisionMDP, decision_mdp
 from gkdsl.analysis.learning.montecarlo import simulate
@@ -47,9 +48,10 @@ def _p_goal_ctmc(mdp: DecisionMDP, net: Net, goal: Condition) -> float:
 
 
 def learn(mdp: DecisionMDP, settings: Settings, *, spec: str, root: str, command: str,
-          goal: Condition, build_seconds: float = 0.0) -> LearnReport:
-    """Learn, solve exactly, evaluate every policy, project to weights."""
-    learning = q_learning(mdp, settings)
+          goal: Condition, build_seconds: float = 0.0, workers: Workers = SERIAL) -> LearnReport:
+    """Learn (the repeats shared among ``workers``), solve exactly, evaluate every
+    policy, project to weights."""
+    learning = q_learning(mdp, settings, workers)
     optimum = solve_optimal(mdp, settings.gamma)
     learned = greedy(mdp, learning.q)
     gamma = settings.gamma
@@ -162,7 +164,7 @@ def unit_mdp(unit: Any, goal: tuple[Condition, str] | None = None,
 
 def learn_unit(unit: Any, settings: Settings, command: str,
                goal: tuple[Condition, str] | None = None, max_states: int = 10_000_000,
-               out: Path | None = None) -> LearnReport:
+               out: Path | None = None, workers: Workers = SERIAL) -> LearnReport:
     """Everything ``gkdsl learn`` does on a compiled unit (gkdsl.pipeline.Unit)."""
     started = time.perf_counter()
     mdp, test = unit_mdp(unit, goal, max_states)
@@ -170,7 +172,7 @@ def learn_unit(unit: Any, settings: Settings, command: str,
     assert unit.spec is not None
     root = unit.root or unit.spec.root or ""
     report = learn(mdp, settings, spec=str(unit.path), root=root, command=command,
-                   goal=test, build_seconds=built)
+                   goal=test, build_seconds=built, workers=workers)
     if out is not None:
         text = learned_spec_text(Path(unit.path), unit.spec, unit.modules,
                                  report.projection.weights, header_lines(report), out)
