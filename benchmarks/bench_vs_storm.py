@@ -32,6 +32,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from dataclasses import dataclass
@@ -62,20 +63,26 @@ _ROOT = [ROOT]  # the checkout whose gkdsl is measured (--gkdsl), this one by de
 
 def _run(argv: list[str], timeout: float, root: Path = ROOT) -> tuple[float, float, int, str]:
     """Wall seconds, peak resident MB, exit status and stdout of one child process
-    that imports gkdsl from the checkout ``root``."""
-    start = time.perf_counter()
-    proc = subprocess.Popen(argv, env=_env(root), stdout=subprocess.PIPE,
-                            stderr=subprocess.DEVNULL, text=True)
-    timer = threading.Timer(timeout, proc.kill)
-    timer.start()
-    assert proc.stdout is not None
-    out = proc.stdout.read()
-    # reap the child here, not through Popen: wait4 returns this child's own rusage
-    _, status, usage = os.wait4(proc.pid, 0)
-    seconds = time.perf_counter() - start
-    timer.cancel()
-    proc.stdout.close()
-    code = proc.returncode = os.waitstatus_to_exitcode(status)
+    that imports gkdsl from the checkout ``root`` (stdout ends with its last line of
+    stderr when it failed)."""
+    with tempfile.TemporaryFile("w+") as err:
+        start = time.perf_counter()
+        proc = subprocess.Popen(argv, env=_env(root), stdout=subprocess.PIPE, stderr=err,
+                                text=True)
+        timer = threading.Timer(timeout, proc.kill)
+        timer.start()
+        assert proc.stdout is not None
+        out = proc.stdout.read()
+        # reap the child here, not through Popen: wait4 returns this child's own rusage
+        _, status, usage = os.wait4(proc.pid, 0)
+        seconds = time.perf_counter() - start
+        timer.cancel()
+        proc.stdout.close()
+        code = proc.returncode = os.waitstatus_to_exitcode(status)
+        if code not in (0, 1):
+            err.seek(0)
+            lines = err.read().strip().splitlines() or ["(no message)"]
+            out += "\n" + lines[-1][:200]
     return seconds, usage.ru_maxrss / 1024.0, code, out
 
 
@@ -88,7 +95,7 @@ def gkdsl(net: Path, max_states: int, timeout: float) -> Run:
         report = report[0] if isinstance(report, list) else report
         return Run(seconds, peak, int(report["states"]), int(report["edges"]), code in (0, 1))
     except (ValueError, KeyError, IndexError):
-        return Run(seconds, peak, 0, 0, False, f"exit {code}")
+        return Run(seconds, peak, 0, 0, False, f"exit {code}: {out.strip()[-200:]}")
 
 
 def storm(net: Path, timeout: float) -> Run:
@@ -98,7 +105,7 @@ def storm(net: Path, timeout: float) -> Run:
         states, edges = (int(x) for x in out.split())
         return Run(seconds, peak, states, edges, code == 0)
     except ValueError:
-        return Run(seconds, peak, 0, 0, False, f"exit {code}")
+        return Run(seconds, peak, 0, 0, False, f"exit {code}: {out.strip()[-200:]}")
 
 
 def storm_child(path: Path) -> None:
@@ -188,7 +195,7 @@ def main() -> int:
             o, t = ours[-1], theirs[-1]
             print(f"{_name(net)} round {r + 1}: gkdsl {o.seconds:.2f} s {o.peak_mb:.0f} MB"
                   f" {o.states:,} markings; Storm {t.seconds:.2f} s {t.peak_mb:.0f} MB"
-                  f" {t.states:,} states", flush=True)
+                  f" {t.states:,} states", *(x.note for x in (o, t) if not x.ok), flush=True)
         results[_name(net)] = (ours, theirs)
     report(results, args.rounds)
     return 0
