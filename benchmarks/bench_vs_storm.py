@@ -113,7 +113,7 @@ def storm_child(path: Path) -> None:
     import stormpy
     import stormpy.gspn as gspn
 
-    from gkdsl.net.pnml_read import read_pnml
+    from gkdsl.net.pnml.read import read_pnml
 
     net = read_pnml(path)
     builder = gspn.GspnBuilder()

@@ -32,7 +32,7 @@ def test_importing_the_entry_point_loads_nothing_heavy() -> None:
 
 def test_the_probe_sees_a_heavy_import() -> None:
     # the check above would pass vacuously if the probe could not see modules at all
-    assert "numpy" in _loaded("import gkdsl.cli.main, gkdsl.analysis.statespace")
+    assert "numpy" in _loaded("import gkdsl.cli.main, gkdsl.analysis.statespace.explorer")
 
 
 @pytest.mark.parametrize("argv", [["--version"], ["explain"], ["explain", "GK503"]])
