@@ -20,7 +20,7 @@ from functools import cached_property
 
 import numpy as np
 from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import connected_components, dijkstra
+from scipy.sparse.csgraph import breadth_first_order, connected_components, dijkstra
 
 from gkdsl.analysis.graph import Condition, NetProperty, PropertyKind, ReachabilityGraph
 from gkdsl.source.diagnostics import error
@@ -145,16 +145,37 @@ def _adjacency(graph: ReachabilityGraph) -> csr_matrix:
 
 
 def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -> _Components:
-    """Strongly connected components (scipy's, linear in states and edges) and which of
-    them are bottom ones."""
+    """Strongly connected components and which of them are bottom ones.
+
+    Two common shapes are told in linear time without the general algorithm, which
+    costs twenty times a breadth-first search: no edge leads to a lower state number
+    (then there is no cycle but self-loops, every state a component of its own), and
+    every state reaches the initial one back (then the graph is one component).
+    Otherwise scipy's strongly connected components, linear too."""
     if adjacency is None:
         adjacency = _adjacency(graph)
+    n, src, dst = graph.states, graph.src, graph.dst
+    if n == 0:
+        return _Components(np.zeros(0, dtype=np.int32), 0, np.zeros(0, dtype=bool))
+    if not bool((dst < src).any()):
+        labels = np.arange(n, dtype=np.int32)
+        bottom = np.ones(n, dtype=bool)
+        bottom[src[src != dst]] = False
+        return _Components(labels, n, bottom)
+    if _everyone_reached(adjacency) and _everyone_reached(adjacency.T.tocsr()):
+        return _Components(np.zeros(n, dtype=np.int32), 1, np.ones(1, dtype=bool))
     count, labels = connected_components(adjacency, directed=True, connection="strong")
-    source_label = labels[graph.src]
-    leaving = source_label != labels[graph.dst]
+    source_label = labels[src]
+    leaving = source_label != labels[dst]
     bottom = np.ones(count, dtype=bool)
     bottom[source_label[leaving]] = False
     return _Components(labels, int(count), bottom)
+
+
+def _everyone_reached(adjacency: csr_matrix) -> bool:
+    """Every state is reached from state 0 along the edges of ``adjacency``."""
+    order = breadth_first_order(adjacency, 0, directed=True, return_predecessors=False)
+    return bool(order.size == adjacency.shape[0])
 
 
 def _tree(graph: ReachabilityGraph) -> _Tree:
