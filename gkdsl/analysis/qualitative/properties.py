@@ -141,7 +141,9 @@ def _adjacency(graph: ReachabilityGraph) -> csr_matrix:
         indices = graph.dst[order].astype(index)
     else:
         indices = graph.dst.astype(index)
-    return csr_matrix((np.ones(graph.edges), indices, indptr), shape=(n, n))
+    # Every weight is 1: one float broadcast over the edges, not 8 bytes per edge.
+    return csr_matrix((np.broadcast_to(np.float64(1), graph.edges), indices, indptr),
+                      shape=(n, n))
 
 
 def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -> _Components:
@@ -162,7 +164,7 @@ def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -
         bottom = np.ones(n, dtype=bool)
         bottom[src[src != dst]] = False
         return _Components(labels, n, bottom)
-    if _everyone_reached(adjacency) and _everyone_reached(adjacency.T.tocsr()):
+    if _everyone_reached(adjacency) and _everyone_reached(_reversed(adjacency)):
         return _Components(np.zeros(n, dtype=np.int32), 1, np.ones(1, dtype=bool))
     count, labels = connected_components(adjacency, directed=True, connection="strong")
     source_label = labels[src]
@@ -170,6 +172,12 @@ def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -
     bottom = np.ones(count, dtype=bool)
     bottom[source_label[leaving]] = False
     return _Components(labels, int(count), bottom)
+
+
+def _reversed(adjacency: csr_matrix) -> csr_matrix:
+    flipped = adjacency.T.tocsr()  # scipy's counting sort; its weights are let go at once
+    return csr_matrix((adjacency.data[: flipped.indices.size], flipped.indices, flipped.indptr),
+                      shape=flipped.shape)
 
 
 def _everyone_reached(adjacency: csr_matrix) -> bool:
@@ -354,9 +362,11 @@ def _live_mask(analysis: _Analysis) -> np.ndarray:
     graph, components = analysis.graph, analysis.components
     transitions = len(graph.net.transitions)
     bottom_ids = np.flatnonzero(components.bottom)
-    inside = components.bottom[components.labels[graph.src]]
     if bottom_ids.size == 0 or transitions == 0:
         return np.zeros(transitions, dtype=bool)
+    if components.count == 1:  # one component, a bottom one: every edge is inside it
+        return np.asarray(np.bincount(graph.transition, minlength=transitions) > 0)
+    inside = components.bottom[components.labels[graph.src]]
     rank = np.full(components.count, -1, dtype=np.int64)  # bottom components as 0..b-1
     rank[bottom_ids] = np.arange(bottom_ids.size)
     which = rank[components.labels[graph.src[inside]]]
