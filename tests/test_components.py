@@ -42,7 +42,8 @@ def _shape(kind: str, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.
     else:  # anything, a few edges back
         src += list(extra[0][: n // 2])
         dst += list(extra[1][: n // 2])
-    return np.array(src), np.array(dst)
+    # parallel edges, as two transitions between the same markings give
+    return np.array(src + src[:3]), np.array(dst + dst[:3])
 
 
 def _reference(graph: ReachabilityGraph) -> tuple[np.ndarray, np.ndarray]:

@@ -141,9 +141,7 @@ def _adjacency(graph: ReachabilityGraph) -> csr_matrix:
         indices = graph.dst[order].astype(index)
     else:
         indices = graph.dst.astype(index)
-    # Every weight is 1: one float broadcast over the edges, not 8 bytes per edge.
-    return csr_matrix((np.broadcast_to(np.float64(1), graph.edges), indices, indptr),
-                      shape=(n, n))
+    return csr_matrix((np.ones(graph.edges), indices, indptr), shape=(n, n))
 
 
 def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -> _Components:
@@ -166,6 +164,9 @@ def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -
         return _Components(labels, n, bottom)
     if _everyone_reached(adjacency) and _everyone_reached(_reversed(adjacency)):
         return _Components(np.zeros(n, dtype=np.int32), 1, np.ones(1, dtype=bool))
+    # scipy's strong components loop for ever on parallel edges (a CSR with repeated
+    # column indices, which the COO constructor used to merge): merge them first.
+    adjacency.sum_duplicates()
     count, labels = connected_components(adjacency, directed=True, connection="strong")
     source_label = labels[src]
     leaving = source_label != labels[dst]
