@@ -21,6 +21,7 @@ from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache
 from gkdsl.source.span import Span
 
 if TYPE_CHECKING:
+    from gkdsl.analysis.fanout import Workers
     from gkdsl.analysis.graph import Condition
     from gkdsl.net.model import Net
 
@@ -231,6 +232,36 @@ def add_import_path(parser: argparse.ArgumentParser) -> None:
 def add_root(parser: argparse.ArgumentParser, text: str = "task to build instead of the "
              "spec's root") -> None:
     parser.add_argument("--root", type=task_name, help=text)
+
+
+def add_worker_flags(parser: argparse.ArgumentParser, what: str) -> None:
+    """--jobs and --scheduler, for the commands whose runs are independent."""
+    parser.add_argument("--jobs", type=positive_int, default=None, metavar="N",
+                        help=f"local processes sharing the {what} (default: the cores); "
+                        "the figures do not depend on it")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help=f"run the {what} on this Dask cluster instead, e.g. "
+                        "tcp://host:8786 (needs the dask extra)")
+
+
+def without_worker_flags(args: Sequence[str]) -> list[str]:
+    """The arguments less --jobs and --scheduler (and their values)."""
+    out: list[str] = []
+    skip = False
+    for a in args:
+        if skip:
+            skip = False
+        elif a in ("--jobs", "--scheduler"):
+            skip = True
+        elif not a.startswith(("--jobs=", "--scheduler=")):
+            out.append(a)
+    return out
+
+
+def workers_of(args: argparse.Namespace) -> Workers:
+    from gkdsl.analysis.fanout import Workers, default_jobs
+
+    return Workers(args.jobs or default_jobs(), args.scheduler)
 
 
 def add_target_arguments(c: argparse.ArgumentParser) -> None:

@@ -6,12 +6,12 @@ import argparse
 import math
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from gkdsl.cli.common import (
     EXIT_OK,
     SubParsers,
     add_target_arguments,
+    add_worker_flags,
     argv_span,
     cli_error,
     default_measures,
@@ -20,12 +20,9 @@ from gkdsl.cli.common import (
     load_net,
     runs_of,
     seed,
+    workers_of,
 )
 from gkdsl.source.diagnostics import GkError, SourceCache
-
-if TYPE_CHECKING:
-    from gkdsl.analysis.quantitative.measures import Measure
-    from gkdsl.net.model import Net
 
 
 def _weight_range(text: str) -> tuple[float, ...]:
@@ -73,15 +70,16 @@ def register(sub: SubParsers) -> None:
                    help="simulated time per run (default 1000)")
     c.add_argument("-o", "--output", type=Path, help="write the CSV here too")
     c.add_argument("--plot", type=Path, help="write a PNG plot here (needs matplotlib)")
+    add_worker_flags(c, "points of the sweep")
     c.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.analysis.quantitative.estimate import within_horizon
-    from gkdsl.analysis.quantitative.exact import ExactModel
     from gkdsl.analysis.quantitative.measures import parse_measure
     from gkdsl.analysis.quantitative.sweep import (
-        SweepRow,
+        SweepPoint,
+        measure_points,
         options_of,
         plot_png,
         to_csv,
@@ -102,17 +100,15 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     horizon_measures = [within_horizon(m, args.horizon) for m in measures]
-    rows = []
     # Every point is checked before the first is analysed: a bad one fails at once.
-    points = [(w, _point_weights(args, options, swept, w, fixed)) for w in args.weights]
-    for w, weights in points:
-        point = with_choice_weights(net, args.choice, weights)
-        model = ExactModel(point, args.max_states)
-        exact = tuple(model.value(m).value for m in measures)
-        simulated = _simulated(point, measures, args) if args.runs else ()
-        within = tuple(model.value(h).value if h is not None else None
-                       for h in horizon_measures) if args.runs else ()
-        rows.append(SweepRow(w, tuple(weights.items()), exact, simulated, within))
+    points = []
+    for w in args.weights:
+        weights = _point_weights(args, options, swept, w, fixed)
+        points.append(SweepPoint(w, tuple(weights.items()),
+                                 with_choice_weights(net, args.choice, weights),
+                                 tuple(measures), tuple(horizon_measures), args.max_states,
+                                 args.runs, args.seed, args.horizon))
+    rows = measure_points(points, workers_of(args))
     text = to_csv(args.choice, swept, [m.text for m in measures], rows)
     files: dict[Path, str | bytes] = {}
     if args.output is not None:
@@ -153,10 +149,3 @@ def _point_weights(args: argparse.Namespace, options: dict[str, float], swept: s
                                 "weight 0: the choice could not be made", "--weights"))
     return weights
 
-
-def _simulated(net: Net, measures: list[Measure], args: argparse.Namespace
-               ) -> tuple[tuple[float, float, float], ...]:
-    from gkdsl.analysis.quantitative.estimate import estimate
-
-    return tuple((e.mean, e.low, e.high)
-                 for e in estimate(net, measures, args.runs, args.seed, args.horizon))

@@ -10,14 +10,16 @@ from __future__ import annotations
 import json
 from enum import StrEnum
 from functools import cache
-from xml.sax.saxutils import escape, quoteattr
+from typing import TYPE_CHECKING
 
-from jinja2 import Environment, PackageLoader, StrictUndefined
-from markupsafe import Markup
+from markupsafe import Markup  # small, and jinja2's own: the markup filters return it
 
 from gkdsl.compile.svg import centre, picture
 from gkdsl.net.build import safe_id
 from gkdsl.net.model import Arc, Layer, Net, Origin, Place, Server, Transition
+
+if TYPE_CHECKING:  # jinja2 is imported when a net is rendered, not when `compile` registers
+    from jinja2 import Environment
 
 
 class Format(StrEnum):
@@ -45,6 +47,8 @@ def _pipe_rate(t: Transition, net: Net) -> str:
 
 
 def _origin(origin: Origin) -> str:
+    from xml.sax.saxutils import escape, quoteattr  # it imports urllib.request: not at start-up
+
     attrs = ""
     if origin.span is not None:
         s = origin.span
@@ -83,6 +87,8 @@ def _dotid(text: str) -> str:
 
 @cache
 def _env() -> Environment:
+    from jinja2 import Environment, PackageLoader, StrictUndefined
+
     env = Environment(loader=PackageLoader("gkdsl.compile", "templates"), autoescape=False,
                       undefined=StrictUndefined, trim_blocks=True, lstrip_blocks=True,
                       keep_trailing_newline=True)

@@ -20,7 +20,7 @@ from functools import cached_property
 
 import numpy as np
 from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import connected_components, dijkstra
+from scipy.sparse.csgraph import breadth_first_order, connected_components, dijkstra
 
 from gkdsl.analysis.graph import Condition, NetProperty, PropertyKind, ReachabilityGraph
 from gkdsl.source.diagnostics import error
@@ -129,17 +129,62 @@ class _Tree:
 
 
 def _adjacency(graph: ReachabilityGraph) -> csr_matrix:
+    """The edges as a CSR matrix of float64 weights with int32 indices: what scipy's
+    graph routines work on, so that they do not convert a copy of their own."""
     n = graph.states
-    ones = np.ones(graph.edges, dtype=np.int8)
-    return csr_matrix((ones, (graph.src, graph.dst)), shape=(n, n))
+    index = np.int32 if max(n, graph.edges) < 2**31 else np.int64
+    indptr = np.zeros(n + 1, dtype=index)
+    np.cumsum(np.bincount(graph.src, minlength=n), out=indptr[1:])
+    if graph.edges and not bool(np.all(graph.src[1:] >= graph.src[:-1])):
+        # build_graph lists edges by source; a graph made elsewhere may not
+        order = np.argsort(graph.src, kind="stable")
+        indices = graph.dst[order].astype(index)
+    else:
+        indices = graph.dst.astype(index)
+    return csr_matrix((np.ones(graph.edges), indices, indptr), shape=(n, n))
 
 
-def _components(graph: ReachabilityGraph) -> _Components:
-    count, labels = connected_components(_adjacency(graph), directed=True, connection="strong")
-    leaving = labels[graph.src] != labels[graph.dst]
+def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -> _Components:
+    """Strongly connected components and which of them are bottom ones.
+
+    Two common shapes are told in linear time without the general algorithm, which
+    costs twenty times a breadth-first search: no edge leads to a lower state number
+    (then there is no cycle but self-loops, every state a component of its own), and
+    every state reaches the initial one back (then the graph is one component).
+    Otherwise scipy's strongly connected components, linear too."""
+    if adjacency is None:
+        adjacency = _adjacency(graph)
+    n, src, dst = graph.states, graph.src, graph.dst
+    if n == 0:
+        return _Components(np.zeros(0, dtype=np.int32), 0, np.zeros(0, dtype=bool))
+    if not bool((dst < src).any()):
+        labels = np.arange(n, dtype=np.int32)
+        bottom = np.ones(n, dtype=bool)
+        bottom[src[src != dst]] = False
+        return _Components(labels, n, bottom)
+    if _everyone_reached(adjacency) and _everyone_reached(_reversed(adjacency)):
+        return _Components(np.zeros(n, dtype=np.int32), 1, np.ones(1, dtype=bool))
+    # scipy's strong components loop for ever on parallel edges (a CSR with repeated
+    # column indices, which the COO constructor used to merge): merge them first.
+    adjacency.sum_duplicates()
+    count, labels = connected_components(adjacency, directed=True, connection="strong")
+    source_label = labels[src]
+    leaving = source_label != labels[dst]
     bottom = np.ones(count, dtype=bool)
-    bottom[labels[graph.src[leaving]]] = False
+    bottom[source_label[leaving]] = False
     return _Components(labels, int(count), bottom)
+
+
+def _reversed(adjacency: csr_matrix) -> csr_matrix:
+    flipped = adjacency.T.tocsr()  # scipy's counting sort; its weights are let go at once
+    return csr_matrix((adjacency.data[: flipped.indices.size], flipped.indices, flipped.indptr),
+                      shape=flipped.shape)
+
+
+def _everyone_reached(adjacency: csr_matrix) -> bool:
+    """Every state is reached from state 0 along the edges of ``adjacency``."""
+    order = breadth_first_order(adjacency, 0, directed=True, return_predecessors=False)
+    return bool(order.size == adjacency.shape[0])
 
 
 def _tree(graph: ReachabilityGraph) -> _Tree:
@@ -168,8 +213,10 @@ def _tree_edges(graph: ReachabilityGraph, parent: np.ndarray) -> np.ndarray:
     return via
 
 
-class _Analysis:
-    """Computes each piece of structure once, when a property first needs it."""
+class Analysis:
+    """The structure the properties share (BFS tree, components, out-degrees) for one
+    graph, each piece computed once, when a property first needs it: pass one
+    Analysis to every check of the same graph instead of the graph itself."""
 
     def __init__(self, graph: ReachabilityGraph) -> None:
         self.graph = graph
@@ -179,12 +226,23 @@ class _Analysis:
         return _tree(self.graph)
 
     @cached_property
+    def adjacency(self) -> csr_matrix:
+        return _adjacency(self.graph)
+
+    @cached_property
     def components(self) -> _Components:
-        return _components(self.graph)
+        return _components(self.graph, self.adjacency)
 
     @cached_property
     def out_degree(self) -> np.ndarray:
         return np.bincount(self.graph.src, minlength=self.graph.states)
+
+
+_Analysis = Analysis
+
+
+def _analysis(of: ReachabilityGraph | Analysis) -> Analysis:
+    return of if isinstance(of, Analysis) else Analysis(of)
 
 
 # -- bounds and stability ------------------------------------------------------------
@@ -247,7 +305,8 @@ def _any_of(graph: ReachabilityGraph, conditions: Iterable[Condition]) -> np.nda
 
 
 def dead_markings(
-    graph: ReachabilityGraph, terminal: Sequence[Condition] = (), limit: int | None = None
+    graph: ReachabilityGraph | Analysis, terminal: Sequence[Condition] = (),
+    limit: int | None = None
 ) -> DeadMarkings:
     """Markings without a successor, each with a shortest firing sequence to it.
 
@@ -255,7 +314,7 @@ def dead_markings(
     (the task finished), the others are deadlocks. With ``limit``, only that many of
     each kind get a record (those nearest the initial marking); the counts are exact.
     """
-    return _dead_markings(_Analysis(graph), terminal, limit)
+    return _dead_markings(_analysis(graph), terminal, limit)
 
 
 def _dead_markings(
@@ -291,23 +350,39 @@ def _records(
 # -- liveness and reversibility ----------------------------------------------------------
 
 
-def liveness(graph: ReachabilityGraph) -> Liveness:
-    return _liveness(_Analysis(graph))
+def liveness(graph: ReachabilityGraph | Analysis) -> Liveness:
+    return _liveness(_analysis(graph))
 
 
 def _live_mask(analysis: _Analysis) -> np.ndarray:
-    """(transitions,) bool: t labels an edge inside every bottom component."""
+    """(transitions,) bool: t labels an edge inside every bottom component.
+
+    Marked in a (bottom components x transitions) table of flags, linear in the
+    edges, rather than by sorting the (component, transition) pairs; only a table
+    too large for memory falls back to the sort."""
     graph, components = analysis.graph, analysis.components
-    bottoms = int(components.bottom.sum())
+    transitions = len(graph.net.transitions)
+    bottom_ids = np.flatnonzero(components.bottom)
+    if bottom_ids.size == 0 or transitions == 0:
+        return np.zeros(transitions, dtype=bool)
+    if components.count == 1:  # one component, a bottom one: every edge is inside it
+        return np.asarray(np.bincount(graph.transition, minlength=transitions) > 0)
     inside = components.bottom[components.labels[graph.src]]
-    pairs = np.unique(
-        components.labels[graph.src[inside]].astype(np.int64) * len(graph.net.transitions)
-        + graph.transition[inside].astype(np.int64)
-    )
-    per_transition = np.bincount(
-        pairs % max(len(graph.net.transitions), 1), minlength=len(graph.net.transitions)
-    )
-    return per_transition == bottoms
+    rank = np.full(components.count, -1, dtype=np.int64)  # bottom components as 0..b-1
+    rank[bottom_ids] = np.arange(bottom_ids.size)
+    which = rank[components.labels[graph.src[inside]]]
+    fired = graph.transition[inside]
+    if which.size < bottom_ids.size:  # then some bottom component has no edge: a dead state
+        return np.zeros(transitions, dtype=bool)
+    if bottom_ids.size * transitions <= _LIVE_TABLE:
+        table = np.zeros((bottom_ids.size, transitions), dtype=bool)
+        table[which, fired] = True
+        return np.asarray(table.all(axis=0))
+    pairs = np.unique(which * transitions + fired.astype(np.int64))
+    return np.bincount(pairs % transitions, minlength=transitions) == bottom_ids.size
+
+
+_LIVE_TABLE = 1 << 26  # flags (bytes) in the component x transition table
 
 
 def _liveness(analysis: _Analysis) -> Liveness:
@@ -327,8 +402,8 @@ def _liveness(analysis: _Analysis) -> Liveness:
     )
 
 
-def reversibility(graph: ReachabilityGraph) -> Reversibility:
-    components = _components(graph)
+def reversibility(graph: ReachabilityGraph | Analysis) -> Reversibility:
+    components = _analysis(graph).components
     bottoms = np.flatnonzero(components.bottom)
     home = np.flatnonzero(components.labels == bottoms[0]) if bottoms.size == 1 else None
     return Reversibility(components.count == 1, components.count, home)
@@ -338,12 +413,12 @@ def reversibility(graph: ReachabilityGraph) -> Reversibility:
 
 
 def evaluate(
-    graph: ReachabilityGraph,
+    graph: ReachabilityGraph | Analysis,
     properties: Sequence[NetProperty],
     terminal: Sequence[Condition] = (),
 ) -> tuple[PropertyResult, ...]:
     """Check each declared property on the graph; the graph must be complete."""
-    analysis = _Analysis(graph)
+    analysis = _analysis(graph)
     return tuple(_check(analysis, prop, terminal) for prop in properties)
 
 
