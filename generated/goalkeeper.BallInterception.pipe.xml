@@ -50,75 +50,75 @@
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
-<place id="GKInGoal">
- <graphics><position x="60.0" y="380.0"/></graphics>
- <name><value>predicate.GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="NOT_GKInGoal">
- <graphics><position x="140.0" y="380.0"/></graphics>
- <name><value>predicate.NOT_GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="GKInCloseGoal">
- <graphics><position x="60.0" y="460.0"/></graphics>
- <name><value>predicate.GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="NOT_GKInCloseGoal">
- <graphics><position x="140.0" y="460.0"/></graphics>
- <name><value>predicate.NOT_GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="GKInPenaltyArea">
- <graphics><position x="60.0" y="540.0"/></graphics>
- <name><value>predicate.GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="NOT_GKInPenaltyArea">
- <graphics><position x="140.0" y="540.0"/></graphics>
- <name><value>predicate.NOT_GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="GKInOffGoal">
- <graphics><position x="60.0" y="620.0"/></graphics>
- <name><value>predicate.GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
-<place id="NOT_GKInOffGoal">
- <graphics><position x="140.0" y="620.0"/></graphics>
- <name><value>predicate.NOT_GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
- <capacity><value>0</value></capacity>
-</place>
 <place id="BallMoving2Goal">
- <graphics><position x="60.0" y="700.0"/></graphics>
+ <graphics><position x="60.0" y="380.0"/></graphics>
  <name><value>predicate.BallMoving2Goal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallMoving2Goal">
- <graphics><position x="140.0" y="700.0"/></graphics>
+ <graphics><position x="140.0" y="380.0"/></graphics>
  <name><value>predicate.NOT_BallMoving2Goal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallStopped">
- <graphics><position x="60.0" y="780.0"/></graphics>
+ <graphics><position x="60.0" y="460.0"/></graphics>
  <name><value>predicate.BallStopped</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallStopped">
- <graphics><position x="140.0" y="780.0"/></graphics>
+ <graphics><position x="140.0" y="460.0"/></graphics>
  <name><value>predicate.NOT_BallStopped</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="GKInGoal">
+ <graphics><position x="60.0" y="540.0"/></graphics>
+ <name><value>predicate.GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="NOT_GKInGoal">
+ <graphics><position x="140.0" y="540.0"/></graphics>
+ <name><value>predicate.NOT_GKInGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="GKInCloseGoal">
+ <graphics><position x="60.0" y="620.0"/></graphics>
+ <name><value>predicate.GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="NOT_GKInCloseGoal">
+ <graphics><position x="140.0" y="620.0"/></graphics>
+ <name><value>predicate.NOT_GKInCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="GKInPenaltyArea">
+ <graphics><position x="60.0" y="700.0"/></graphics>
+ <name><value>predicate.GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="NOT_GKInPenaltyArea">
+ <graphics><position x="140.0" y="700.0"/></graphics>
+ <name><value>predicate.NOT_GKInPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="GKInOffGoal">
+ <graphics><position x="60.0" y="780.0"/></graphics>
+ <name><value>predicate.GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
+ <capacity><value>0</value></capacity>
+</place>
+<place id="NOT_GKInOffGoal">
+ <graphics><position x="140.0" y="780.0"/></graphics>
+ <name><value>predicate.NOT_GKInOffGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
@@ -434,8 +434,17 @@
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
-<transition id="OpponentAttacks">
+<transition id="BlockedBallLosesSpeed">
  <graphics><position x="300.0" y="60.0"/></graphics>
+ <name><value>BlockedBallLosesSpeed</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
+ <orientation><value>0</value></orientation>
+ <rate><value>5.0</value></rate>
+ <timed><value>true</value></timed>
+ <infiniteServer><value>false</value></infiniteServer>
+ <priority><value>1</value></priority>
+</transition>
+<transition id="OpponentAttacks">
+ <graphics><position x="380.0" y="60.0"/></graphics>
  <name><value>OpponentAttacks</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.25</value></rate>
@@ -444,7 +453,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="OpponentShoots">
- <graphics><position x="380.0" y="60.0"/></graphics>
+ <graphics><position x="300.0" y="140.0"/></graphics>
  <name><value>OpponentShoots</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.4</value></rate>
@@ -453,7 +462,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallReachesCloseGoal">
- <graphics><position x="300.0" y="140.0"/></graphics>
+ <graphics><position x="380.0" y="140.0"/></graphics>
  <name><value>BallReachesCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.5</value></rate>
@@ -462,7 +471,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallEntersGoal">
- <graphics><position x="380.0" y="140.0"/></graphics>
+ <graphics><position x="300.0" y="220.0"/></graphics>
  <name><value>BallEntersGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.2</value></rate>
@@ -471,7 +480,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallClearedFromCloseGoal">
- <graphics><position x="300.0" y="220.0"/></graphics>
+ <graphics><position x="380.0" y="220.0"/></graphics>
  <name><value>BallClearedFromCloseGoal</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -480,19 +489,10 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="BallLeavesPenaltyArea">
- <graphics><position x="380.0" y="220.0"/></graphics>
+ <graphics><position x="300.0" y="300.0"/></graphics>
  <name><value>BallLeavesPenaltyArea</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.1</value></rate>
- <timed><value>true</value></timed>
- <infiniteServer><value>false</value></infiniteServer>
- <priority><value>1</value></priority>
-</transition>
-<transition id="BlockedBallLosesSpeed">
- <graphics><position x="300.0" y="300.0"/></graphics>
- <name><value>BlockedBallLosesSpeed</value><graphics><offset x="0.0" y="0.0"/></graphics></name>
- <orientation><value>0</value></orientation>
- <rate><value>5.0</value></rate>
  <timed><value>true</value></timed>
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
@@ -1064,6 +1064,10 @@
  <infiniteServer><value>false</value></infiniteServer>
  <priority><value>1</value></priority>
 </transition>
+<arc id="BallStopped to BlockedBallLosesSpeed" source="BallStopped" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BallMoving2Goal to BlockedBallLosesSpeed" source="BallMoving2Goal" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BlockedBallLosesSpeed to BallStopped" source="BlockedBallLosesSpeed" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
+<arc id="BlockedBallLosesSpeed to NOT_BallMoving2Goal" source="BlockedBallLosesSpeed" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="NOT_GKHasBall to OpponentAttacks" source="NOT_GKHasBall" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="NOT_BallInPenaltyArea to OpponentAttacks" source="NOT_BallInPenaltyArea" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallInOffGoal to OpponentAttacks" source="BallInOffGoal" target="OpponentAttacks"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
@@ -1114,10 +1118,6 @@
 <arc id="BallLeavesPenaltyArea to NOT_GKHasBall" source="BallLeavesPenaltyArea" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallLeavesPenaltyArea to BallInOffGoal" source="BallLeavesPenaltyArea" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallLeavesPenaltyArea to NOT_BallInPenaltyArea" source="BallLeavesPenaltyArea" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallStopped to BlockedBallLosesSpeed" source="BallStopped" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BallMoving2Goal to BlockedBallLosesSpeed" source="BallMoving2Goal" target="BlockedBallLosesSpeed"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BlockedBallLosesSpeed to BallStopped" source="BlockedBallLosesSpeed" target="BallStopped"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
-<arc id="BlockedBallLosesSpeed to NOT_BallMoving2Goal" source="BlockedBallLosesSpeed" target="NOT_BallMoving2Goal"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="NOT_GKHasBall to OpponentRecoversBall" source="NOT_GKHasBall" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="BallStopped to OpponentRecoversBall" source="BallStopped" target="OpponentRecoversBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>
 <arc id="OpponentRecoversBall to NOT_GKHasBall" source="OpponentRecoversBall" target="NOT_GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/></arc>

@@ -5,7 +5,11 @@
     with do/choose/branch/repeat, a root) compile, and in the net every predicate's
     pair of places and every exclusive group's positive places are P-invariants
     holding exactly one token: y^T C = 0 for the incidence matrix C, y . M0 = 1.
-(b) Mutated text (the goalkeeper spec, the field spec, generated specs, with
+(a') Team specs: a generated role that reads a world file, played by one to three
+    robots, with team lines (restrict, a team event, a check, a terminal) naming
+    the robots' predicates, compile, and every robot's copy of every pair and
+    group, the world's pairs and each robot's plan tokens are such invariants.
+(b) Mutated text (the goalkeeper, field, defender and team specs, generated specs, with
     characters, tokens or lines deleted, duplicated or swapped and keywords,
     numbers and braces inserted) either compiles or raises GkError whose
     diagnostics all point inside the file they name -- never another exception.
@@ -362,16 +366,81 @@ def test_event_making_two_members_false_keeps_the_group(workdir: Path) -> None:
     assert_invariant(net, ["predicate.A", "predicate.B", "predicate.C"])
 
 
+# -- (a') valid team specs -------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class GeneratedTeam:
+    files: dict[str, str]  # name -> text: world.gk, role.gk, team.gk
+    robots: tuple[str, ...]
+    role: Generated
+
+
+WORLD = ("model FuzzWorld\npredicate W0 = true, W1\n"
+         "event WE { when W0, not W1 then W1 rate 1 }\n")
+
+
+@st.composite
+def valid_teams(draw: Draw) -> GeneratedTeam:
+    """A generated role (as valid_specs writes it, reading the world too), played by
+    one to three robots, with team lines naming the robots' predicates."""
+    role = draw(valid_specs())
+    role_text = 'import "world.gk"\naction AW { running W1 effects P0 rate 1 }\n' + role.text
+    robots = tuple(f"R{i}" for i in range(draw(st.integers(1, 3))))
+    lines = ["team FuzzTeam", 'role Role from "role.gk"', 'world "world.gk"']
+    lines += [f"robot {r} plays Role" for r in robots]
+    first, last = robots[0], robots[-1]
+    if draw(st.booleans()):
+        lines.append(f"restrict WE when not {first}.P0")
+    if draw(st.booleans()):
+        lines.append(f"event TE {{ when {first}.P0, not W0 then W0, not {last}.P0 rate 2 }}")
+    if draw(st.booleans()):
+        lines.append(f"check never {first}.P0, {last}.P0")
+    if draw(st.booleans()):
+        lines.append(f"terminal W1, {last}.P0")
+    order = draw(st.permutations(lines[1:]))
+    files = {"world.gk": WORLD, "role.gk": role_text,
+             "team.gk": "\n".join([lines[0], *order]) + "\n"}
+    return GeneratedTeam(files, robots, role)
+
+
+@FUZZ
+@given(team=valid_teams())
+def test_valid_teams_compile_with_one_token_per_predicate_group_and_plan(
+        team: GeneratedTeam, workdir: Path) -> None:
+    for name, text in team.files.items():
+        (workdir / name).write_text(text, encoding="utf-8")
+    try:
+        unit = compile_spec(workdir / "team.gk")
+    except GkError as exc:
+        pytest.fail("a valid team was refused:\n" + "\n".join(
+            d.message for d in exc.diagnostics) + "\n" + "\n".join(team.files.values()))
+    assert isinstance(unit.net, Net)
+    assert_predicate_invariants(unit.net, ("W0", "W1"), ())
+    for robot in team.robots:
+        assert_predicate_invariants(
+            unit.net, tuple(f"{robot}.{p}" for p in team.role.predicates),
+            tuple(tuple(f"{robot}.{m}" for m in g) for g in team.role.groups))
+        plan = [p.label for p in unit.net.places
+                if p.layer.value == "coordinator" and p.label.startswith(f"{robot}.")]
+        assert_invariant(unit.net, plan)  # one plan token per robot
+    render(unit.net, Format.PIPE)
+
+
 # -- (b) mutated text ------------------------------------------------------------
 
 SEEDS = {name: (ROOT / "specs" / name).read_text(encoding="utf-8")
-         for name in ("goalkeeper.gk", "field.gk")}
+         for name in ("goalkeeper.gk", "field.gk", "field_world.gk", "defender.gk",
+                      "team.gk")}
 INSERTS = ("task", "do", "choose", "branch", "repeat", "until", "when", "weight", "rate",
            "effects", "running", "then", "not", "predicate", "exclusive", "event", "action",
            "root", "initial", "terminal", "check", "bounded", "reward", "const", "model",
            "import", 'import "field.gk"', 'import "m.gk"', 'import "nowhere.gk"', '""',
            "{", "}", "{ }", ":", ",", "=", "true", "false", "0", "-1", "1.2.3", "1e999",
            "nan", "0.5", "GKHasBall", "GKTask", "BallZone", "KickBall", "\n", "\t", "\f",
+           "team", "role", "robot", "plays", "world", "restrict", "with", "from",
+           "Keeper.GKHasBall", "Back.DefHasBall", "Nobody.X", "Keeper.", ".",
+           'role Goalkeeper from "goalkeeper.gk"', "robot Extra plays Defender",
            "#", "//", '"', "@", "é", "\x00", "\ufeff")
 _TOKEN = re.compile(r"\s+|[^\s]+")
 
@@ -431,7 +500,9 @@ def _inside(d: Diagnostic, texts: dict[str, str]) -> bool:
 @given(seed=seeds, changes=st.lists(mutations, min_size=1, max_size=4))
 def test_mutated_specs_fail_only_with_positioned_diagnostics(
         seed: str, changes: list[Mutation], workdir: Path) -> None:
-    (workdir / "field.gk").write_text(SEEDS["field.gk"], encoding="utf-8")
+    for name, seed_text in SEEDS.items():  # the files the seeds import
+        if name != "team.gk":
+            (workdir / name).write_text(seed_text, encoding="utf-8")
     text = seed
     for change in changes:
         text = change.apply(text)
@@ -446,7 +517,7 @@ def test_mutated_specs_fail_only_with_positioned_diagnostics(
         found = exc.diagnostics
         assert found, "GkError without a diagnostic"
     texts = {str(path): path.read_text(encoding="utf-8-sig"),
-             str(workdir / "field.gk"): SEEDS["field.gk"]}
+             **{str(workdir / n): t for n, t in SEEDS.items() if n != "team.gk"}}
     outside = [d for d in found if not _inside(d, texts)]
     assert not outside, outside
 

@@ -39,7 +39,9 @@ def register(sub: SubParsers) -> None:
     c.add_argument("--root", help="task to build instead of the spec's root")
     c.add_argument("--format", type=_formats, default=(Format.PIPE, Format.PNML),
                    help="comma-separated: pipe, pnml, dot (default pipe,pnml)")
-    c.add_argument("--layers", action="store_true", help="also write each layer's net")
+    c.add_argument("--layers", action="store_true",
+                   help="also write each layer's net (of a team: each robot's)")
+    c.add_argument("--robot", help="of a team spec: compile this robot with the world only")
     c.add_argument("--werror", action="store_true", help="treat warnings as errors")
     add_set_flag(c)
     c.set_defaults(handler=run)
@@ -69,7 +71,7 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.compile.pipeline import compile_spec
 
     try:
-        unit = compile_spec(args.spec, args.root, sources, args.set)
+        unit = compile_spec(args.spec, args.root, sources, args.set, robot=args.robot)
     except GkError as exc:
         raise GkError(*(_on_command_line(d, args) for d in exc.diagnostics)) from None
     if report_warnings(unit.warnings, sources, args.werror):
@@ -77,7 +79,8 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     assert unit.net is not None and unit.layers is not None
     nets = [(unit.stem, unit.net)]
     if args.layers:
-        nets += [(f"{unit.stem}.{n.name.rsplit('.', 1)[-1]}", n) for n in unit.layers.all()]
+        # net names are `Spec.layer` or, of a team, `Team.Robot.layer`
+        nets += [(f"{unit.stem}.{n.name.split('.', 1)[-1]}", n) for n in unit.layers.all()]
     files = {args.output / f"{stem}{fmt.suffix}": render_net(net, fmt)
              for stem, net in nets for fmt in args.format}
     write_all(files)

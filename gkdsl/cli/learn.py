@@ -128,7 +128,8 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     if root is None:
         spec = run_passes(args.spec, None, (parse_pass, resolve_pass), sources).spec
         assert spec is not None
-        root = default_root(spec)
+        # a team has no root: every robot's plan is in its net, every choice point learned
+        root = None if spec.team is not None else default_root(spec)
     net, unit = load_net(args.spec, root, sources, args.werror, args.set)
     if args.reward:
         unit = _with_rewards(unit, args.reward)

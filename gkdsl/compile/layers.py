@@ -13,11 +13,12 @@ and action places by label; :mod:`gkdsl.merge` fuses them.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from gkdsl.language import ir
 from gkdsl.language.resolve import called_actions
+from gkdsl.language.team import local
 from gkdsl.net.build import NetBuilder, predicate_id, predicate_label
 from gkdsl.net.model import Kind, Layer, Net, Origin
 from gkdsl.source.diagnostics import error
@@ -25,13 +26,17 @@ from gkdsl.source.diagnostics import error
 
 @dataclass(frozen=True)
 class Layers:
-    root: str
-    environment: Net
-    executor: Net
-    coordinator: Net
+    """The layer nets in merge order: the environment, then an executor and a
+    coordinator per robot (one robot for a one-robot spec)."""
 
-    def all(self) -> tuple[Net, Net, Net]:
-        return (self.environment, self.executor, self.coordinator)
+    root: str
+    nets: tuple[Net, ...]
+
+    def all(self) -> tuple[Net, ...]:
+        return self.nets
+
+    def map(self, f: Callable[[Net], Net]) -> Layers:
+        return Layers(self.root, tuple(f(n) for n in self.nets))
 
 
 # -- predicates and literals --------------------------------------------------
@@ -164,8 +169,8 @@ def action_label(name: str) -> str:
     return f"action.{name}"
 
 
-def executor_layer(spec: ir.Spec, actions: Iterable[str]) -> Net:
-    b = _builder(spec, "executor", Layer.EXECUTOR)
+def executor_layer(spec: ir.Spec, actions: Iterable[str], robot: str | None = None) -> Net:
+    b = _builder(spec, _layer_name("executor", robot), Layer.EXECUTOR)
     for name in actions:
         action = spec.action(name)
         running = b.place(action_label(name), action_label(name), 0,
@@ -175,7 +180,7 @@ def executor_layer(spec: ir.Spec, actions: Iterable[str]) -> Net:
             literals = tuple(e.literal for e in unit)
             what = ", ".join(str(lit) for lit in literals)
             for v in effect_variants(spec, action.running, literals):
-                label = f"{name}.{_literal_id(lead.literal)}{v.suffix}"
+                label = f"{name}.{local(robot, _literal_id(lead.literal) + v.suffix)}"
                 origin = Origin(f"action {name} achieves {what}{v.note}", lead.rate.span)
                 _fire(b, label, lead.rate.value, origin, action.running, v,
                       extra_tests=[running])
@@ -205,10 +210,14 @@ def effect_units(spec: ir.Spec, action: ir.Action) -> list[tuple[ir.Effect, ...]
 class _Coordinator:
     """Compiles a task tree into immediate transitions between control places."""
 
-    def __init__(self, spec: ir.Spec, b: NetBuilder) -> None:
+    def __init__(self, spec: ir.Spec, b: NetBuilder, robot: str | None = None) -> None:
         self.spec = spec
         self.b = b
         self.instances: dict[str, int] = {}
+        self.robot = robot  # a team's robot: its names lose their prefix inside labels
+
+    def _n(self, text: str) -> str:
+        return local(self.robot, text)
 
     def _prefix(self, task: str) -> str:
         n = self.instances.get(task, 0) + 1
@@ -233,7 +242,8 @@ class _Coordinator:
         prefix = self._prefix(name)
         status = self._status(task, initial=1)
         begin = self._control(f"{prefix}.begin", Origin(f"task {name} begins", task.span), 1)
-        done = self.b.place("plan.done", "plan.done", 0,
+        done_label = "plan.done" if self.robot is None else f"{self.robot}.plan.done"
+        done = self.b.place(done_label, done_label, 0,
                             Origin(f"the plan {name} has finished", task.span))
         self._body(task, prefix, begin, done, status)
 
@@ -252,7 +262,7 @@ class _Coordinator:
         for i, step in enumerate(steps):
             last = i == len(steps) - 1
             after = exit_ if last else self._control(
-                f"{prefix}.after.{_step_name(step)}",
+                f"{prefix}.after.{self._n(_step_name(step))}",
                 Origin(f"{prefix}: after {_describe_step(step)}", step.span))
             self._step(step, prefix, here, after)
             here = after
@@ -272,13 +282,14 @@ class _Coordinator:
     def _run_action(self, step: ir.RunAction, prefix: str, entry: str, exit_: str) -> None:
         action = self.b.place(action_label(step.action), action_label(step.action), 0,
                               Origin(f"action {step.action} running", step.span))
-        running = self._control(f"{prefix}.{step.action}.running",
+        act = self._n(step.action)
+        running = self._control(f"{prefix}.{act}.running",
                                 Origin(f"{prefix} runs {step.action}", step.span))
-        self._immediate(f"{prefix}.start.{step.action}", 1.0,
+        self._immediate(f"{prefix}.start.{act}", 1.0,
                         Origin(f"{prefix} starts {step.action}", step.span),
                         [entry], [action, running])
         for conj in step.until:  # `until C or D`: one way to stop for each
-            self._immediate(f"{prefix}.stop.{step.action}", 1.0,
+            self._immediate(f"{prefix}.stop.{act}", 1.0,
                             Origin(f"{prefix} stops {step.action} ({ir.describe(conj)} holds)",
                                    step.span),
                             [action, running], [exit_], tests=conj)
@@ -288,7 +299,7 @@ class _Coordinator:
         child = self._prefix(step.task)
         status = self._status(task)
         begin = self._control(f"{child}.begin", Origin(f"task {task.name} begins", step.span))
-        self._immediate(f"{prefix}.call.{child}", 1.0,
+        self._immediate(f"{prefix}.call.{self._n(child)}", 1.0,
                         Origin(f"{prefix} calls task {step.task}", step.span),
                         [entry], [status, begin])
         self._body(task, child, begin, exit_, status)
@@ -300,13 +311,17 @@ class _Coordinator:
             origin = Origin(f"{prefix} chooses {opt.name} at choice point {step.name} "
                             f"(weight {opt.weight.value:g})", opt.weight.span)
             self._immediate(f"{prefix}.{step.name}.{opt.name}", opt.weight.value, origin,
-                            [entry], [start], decision=(step.name, opt.name))
+                            [entry], [start], decision=(self._choice_name(step), opt.name))
             self._block(opt.body, prefix, start, exit_)
+
+    def _choice_name(self, step: ir.Choice) -> str:
+        """A team's robots may play one role: each one's choice point is its own."""
+        return step.name if self.robot is None else f"{self.robot}.{step.name}"
 
     def _branch(self, step: ir.Branch, prefix: str, entry: str, exit_: str) -> None:
         for arm in step.arms:
             guard = ir.describe(arm.guard)
-            name = "_".join(str(lit).replace("not ", "NOT_") for lit in arm.guard)
+            name = self._n("_".join(str(lit).replace("not ", "NOT_") for lit in arm.guard))
             start = self._control(f"{prefix}.when.{name}.held",
                                   Origin(f"{prefix}: {guard} held", arm.span))
             self._immediate(f"{prefix}.when.{name}", 1.0,
@@ -369,10 +384,16 @@ def _prune_unreachable(net: Net) -> Net:
         places = tuple(p for p in places if p.id not in starved)
 
 
-def coordinator_layer(spec: ir.Spec, root: str) -> Net:
-    b = _builder(spec, "coordinator", Layer.COORDINATOR)
-    _Coordinator(spec, b).root(root)
+def coordinator_layer(spec: ir.Spec, root: str, robot: str | None = None,
+                      priority: int = 1) -> Net:
+    b = _builder(spec, _layer_name("coordinator", robot), Layer.COORDINATOR)
+    b.priority = priority
+    _Coordinator(spec, b, robot).root(root)
     return _prune_unreachable(b.build())
+
+
+def _layer_name(layer: str, robot: str | None) -> str:
+    return layer if robot is None else f"{robot}.{layer}"
 
 
 def _builder(spec: ir.Spec, layer_name: str, layer: Layer) -> NetBuilder:
@@ -414,8 +435,28 @@ def build_layers(spec: ir.Spec, root: str | None = None) -> Layers:
         known = ", ".join(t.name for t in spec.tasks) or "none"
         raise error("GK104", f"unknown root task '{chosen}'",
                     spec.root_span if root is None else None, f"tasks in the spec: {known}")
-    return Layers(chosen, environment_layer(spec), executor_layer(spec, _actions_of(spec, chosen)),
-                  coordinator_layer(spec, chosen))
+    return Layers(chosen, (environment_layer(spec),
+                           executor_layer(spec, _actions_of(spec, chosen)),
+                           coordinator_layer(spec, chosen)))
 
 
-__all__ = ["Layers", "build_layers", "called_actions", "effect_variants"]
+def build_team_layers(spec: ir.Spec, team: ir.Team) -> Layers:
+    """One environment layer for the world and every event; an executor and a
+    coordinator layer per robot, each robot's plan rooted at its role's root.
+
+    Plan steps take no time and two robots' steps never compete for a token (each
+    moves its own control tokens and only tests predicates, which only timed
+    transitions change), so the order in which the robots take them changes no
+    probability. The team fixes one, the robot declared first moving first (a
+    higher priority): the vanishing markings are then a sum over the robots
+    instead of a product of every interleaving.
+    """
+    nets = [environment_layer(spec)]
+    for i, robot in enumerate(team.robots):
+        nets.append(executor_layer(spec, _actions_of(spec, robot.root), robot.name))
+        nets.append(coordinator_layer(spec, robot.root, robot.name,
+                                      priority=len(team.robots) - i))
+    return Layers(team.name, tuple(nets))
+
+
+__all__ = ["Layers", "build_layers", "build_team_layers", "called_actions", "effect_variants"]

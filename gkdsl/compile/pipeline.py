@@ -13,14 +13,15 @@ from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from gkdsl.compile.layers import Layers, build_layers
+from gkdsl.compile.layers import Layers, build_layers, build_team_layers
 from gkdsl.compile.layout import layout
 from gkdsl.compile.merge import merge
 from gkdsl.language import ast, ir
 from gkdsl.language.parse import parse
 from gkdsl.language.resolve import resolve
+from gkdsl.language.team import flatten, is_team, team_items_outside
 from gkdsl.net.model import Net
-from gkdsl.source.diagnostics import Diagnostic, SourceCache
+from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache, error
 
 
 @dataclass(frozen=True)
@@ -34,25 +35,44 @@ class Unit:
     layers: Layers | None = None
     net: Net | None = None
     constants: tuple[tuple[str, float], ...] = ()  # --set overrides of `const`s
+    robot: str | None = None  # --robot: of a team, this robot with the world
+    team: ir.Team | None = None
 
     @property
     def stem(self) -> str:
         """Output file stem: the spec's file name, plus the root when overridden."""
         base = self.path.name.removesuffix(".gk")
+        base = base if self.robot is None else f"{base}.{self.robot}"
         return base if self.root is None else f"{base}.{self.root}"
 
 
 def parse_pass(u: Unit) -> Unit:
-    return replace(u, modules=parse(u.path, u.sources))
+    modules = parse(u.path, u.sources)
+    if is_team(modules[-1]):
+        if u.root is not None:
+            raise error("GK104", "--root does not apply to a team: each robot's role names "
+                        "its root (--robot compiles one robot with the world)")
+        flat, team = flatten(modules[-1], u.sources, u.robot)
+        return replace(u, modules=flat, team=team)
+    if u.robot is not None:
+        raise error("GK602", f"--robot {u.robot}: {u.path} is not a team spec")
+    problems = [d for m in modules for d in team_items_outside(m)]
+    if problems:
+        raise GkError(*problems)
+    return replace(u, modules=modules)
 
 
 def resolve_pass(u: Unit) -> Unit:
     spec, warnings = resolve(u.modules, u.constants, root_given=u.root is not None)
+    if u.team is not None:
+        spec = replace(spec, team=u.team)
     return replace(u, spec=spec, warnings=warnings)
 
 
 def layers_pass(u: Unit) -> Unit:
     assert u.spec is not None
+    if u.spec.team is not None:
+        return replace(u, layers=build_team_layers(u.spec, u.spec.team))
     return replace(u, layers=build_layers(u.spec, u.root))
 
 
@@ -63,12 +83,11 @@ def merge_pass(u: Unit) -> Unit:
 
 def layout_pass(u: Unit) -> Unit:
     assert u.net is not None and u.layers is not None
-    laid = Layers(u.layers.root, *(layout(n) for n in u.layers.all()))
-    return replace(u, net=layout(u.net), layers=laid)
+    return replace(u, net=layout(u.net), layers=u.layers.map(layout))
 
 
 def _net_name(spec: ir.Spec, root: str) -> str:
-    return f"{spec.name}.{root}"
+    return spec.name if spec.team is not None else f"{spec.name}.{root}"
 
 
 Pass = Callable[[Unit], Unit]
@@ -80,9 +99,9 @@ ANALYSE: tuple[Pass, ...] = COMPILE[:-1]
 
 def run(path: str | Path, root: str | None = None, passes: tuple[Pass, ...] = COMPILE,
         sources: SourceCache | None = None,
-        constants: Sequence[tuple[str, float]] = ()) -> Unit:
+        constants: Sequence[tuple[str, float]] = (), robot: str | None = None) -> Unit:
     unit = Unit(Path(path), root, sources if sources is not None else SourceCache(),
-                constants=tuple(constants))
+                constants=tuple(constants), robot=robot)
     with _no_cyclic_gc():
         for step in passes:
             unit = step(unit)
@@ -106,6 +125,6 @@ def _no_cyclic_gc() -> Iterator[None]:
 def compile_spec(path: str | Path, root: str | None = None,
                  sources: SourceCache | None = None,
                  constants: Sequence[tuple[str, float]] = (),
-                 passes: tuple[Pass, ...] = COMPILE) -> Unit:
+                 passes: tuple[Pass, ...] = COMPILE, robot: str | None = None) -> Unit:
     """Parse, resolve, build layers, merge and lay out; raises GkError."""
-    return run(path, root, passes, sources, constants)
+    return run(path, root, passes, sources, constants, robot)

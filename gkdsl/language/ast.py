@@ -172,9 +172,56 @@ class Check:
     span: Span
 
 
+# -- teams (docs/language.md, "Teams") -----------------------------------------
+@dataclass(frozen=True, slots=True)
+class TeamName:
+    name: Name
+
+
+@dataclass(frozen=True, slots=True)
+class Role:
+    name: Name
+    path: str  # the role's one-robot spec, relative to the team file
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class World:
+    path: str | None  # `world "field_world.gk"`: every declaration of that file ...
+    names: tuple[Name, ...]  # ... or `world BallZone, BallStopped`: these of the roles
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Binding:
+    """`with KeeperHasBall = Keeper.GKHasBall`: the role's predicate is that robot's."""
+
+    name: Name
+    target: Name
+
+
+@dataclass(frozen=True, slots=True)
+class Robot:
+    name: Name
+    role: Name
+    bindings: tuple[Binding, ...]
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Restrict:
+    """`restrict E, F when C`: the events fire only while C also holds."""
+
+    events: tuple[Name, ...]
+    condition: Condition
+    span: Span
+
+
+TEAM_ONLY = (TeamName, Role, World, Robot, Restrict)
+
 Item = (
     Import | ModelName | Const | PredicateDecl | Exclusive | Event | Action | Task | Initial
-    | Root | Terminal | Reward | Check
+    | Root | Terminal | Reward | Check | TeamName | Role | World | Robot | Restrict
 )
 
 

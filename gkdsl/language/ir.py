@@ -191,6 +191,27 @@ class Reward:
     span: Span
 
 
+@dataclass(frozen=True, slots=True)
+class Robot:
+    """A robot of a team: its role's declarations, renamed `Robot.Name`, are its own."""
+
+    name: str
+    role: str
+    root: str  # its plan: the role's root task, as `Robot.Task`
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Team:
+    name: str
+    robots: tuple[Robot, ...]
+
+    def robot_of(self, name: str) -> str | None:
+        """The robot owning a declared name (`Keeper.GKHasBall`), None for the world's."""
+        head, dot, _ = name.partition(".")
+        return head if dot and any(r.name == head for r in self.robots) else None
+
+
 @dataclass(frozen=True)
 class Spec:
     name: str
@@ -205,6 +226,7 @@ class Spec:
     terminals: tuple[Condition, ...]
     checks: tuple[Check, ...]
     rewards: tuple[Reward, ...]
+    team: Team | None = None  # a team spec: every robot's declarations, renamed, and the world
 
     # Indexes, built once: the layer passes look names up per effect and step.
     @cached_property

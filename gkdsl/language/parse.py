@@ -84,6 +84,35 @@ class _ToAst(Transformer[Token, Any]):
     def const_decl(self, children: list[Any]) -> ast.Const:
         return ast.Const(self._name(children[0]), self._value(children[1]))
 
+    # -- teams ---------------------------------------------------------------
+    def team_decl(self, children: list[Token]) -> ast.TeamName:
+        return ast.TeamName(self._name(children[0]))
+
+    @v_args(meta=True)
+    def role_decl(self, meta: Meta, children: list[Token]) -> ast.Role:
+        return ast.Role(self._name(children[0]), str(children[1])[1:-1], self._span(meta))
+
+    @v_args(meta=True)
+    def world_file(self, meta: Meta, children: list[Token]) -> ast.World:
+        return ast.World(str(children[0])[1:-1], (), self._span(meta))
+
+    @v_args(meta=True)
+    def world_names(self, meta: Meta, children: list[Token]) -> ast.World:
+        return ast.World(None, tuple(self._name(t) for t in children), self._span(meta))
+
+    def binding(self, children: list[Token]) -> ast.Binding:
+        return ast.Binding(self._name(children[0]), self._name(children[1]))
+
+    @v_args(meta=True)
+    def robot_decl(self, meta: Meta, children: list[Any]) -> ast.Robot:
+        return ast.Robot(self._name(children[0]), self._name(children[1]),
+                         tuple(children[2:]), self._span(meta))
+
+    @v_args(meta=True)
+    def restrict_decl(self, meta: Meta, children: list[Any]) -> ast.Restrict:
+        return ast.Restrict(tuple(self._name(t) for t in children[:-1]), children[-1],
+                            self._span(meta))
+
     def predicate_item(self, children: list[Token]) -> ast.PredicateDecl:
         initial = None if len(children) == 1 else str(children[1]) == "true"
         return ast.PredicateDecl(self._name(children[0]), initial)
@@ -205,7 +234,8 @@ class _ToAst(Transformer[Token, Any]):
 
 # -- syntax errors in words ---------------------------------------------------
 _WORDS = {
-    "NAME": "a name", "NUMBER_LIKE": "a number", "STRING": "a quoted file name",
+    "NAME": "a name", "QUALIFIED": "a name", "NUMBER_LIKE": "a number",
+    "STRING": "a quoted file name",
     "BOOL": "true or false", "CHECK_PLAIN": "a property",
     "CHECK_COND": "always, never or reachable",
     "$END": "the end of the file", "NOT": "'not'",

@@ -41,6 +41,9 @@ class NetBuilder:
     # Positive place label of each exclusive-group member -> its group: at most one
     # member of a group is marked.
     group_of_label: dict[str, str] = field(default_factory=dict)
+    # Priority of the immediate transitions built here: a team's robots move in turn
+    # (docs/semantics.md, "Teams"); 1 everywhere else.
+    priority: int = 1
     _ids: set[str] = field(default_factory=set)
     label_of: dict[str, str] = field(default_factory=dict)  # place id -> label
 
@@ -75,7 +78,8 @@ class NetBuilder:
                    decision: tuple[str, str] | None = None) -> str:
         label = self.fresh_label(label)
         tid = self._fresh_id(wanted_id or label)
-        self.transitions[label] = Transition(tid, label, kind, rate, 1, layer=self.layer,
+        priority = self.priority if kind is Kind.IMMEDIATE else 1
+        self.transitions[label] = Transition(tid, label, kind, rate, priority, layer=self.layer,
                                              origin=origin, decision=decision)
         return tid
 

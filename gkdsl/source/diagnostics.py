@@ -129,6 +129,33 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _e("GK505", "unbounded net",
        "A place can hold arbitrarily many tokens, so the reachability graph is infinite. "
        "The message shows a firing sequence that pumps the place."),
+    # -- teams: GK6xx
+    _e("GK601", "robot name outside a team",
+       "`Robot.Name` names a robot's own predicate, and only a team spec places robots. A "
+       "role's file (a one-robot spec) reaches another robot's predicate through the team: "
+       "declare a predicate of its own and bind it, `robot R plays Role with Mine = "
+       "Other.Theirs`."),
+    _e("GK602", "unknown robot",
+       "A qualified name `Robot.Name` or a binding names a robot the team does not place. "
+       "Robots are declared with `robot NAME plays ROLE`."),
+    _e("GK603", "unknown role",
+       "A robot plays a role that the team does not declare, or a role is declared twice. "
+       "Declare it with `role NAME from \"file.gk\"`."),
+    _e("GK604", "action changes another robot's predicate",
+       "A robot's actions change the world's predicates and its own, never another robot's: "
+       "that robot's own plan is the only thing that moves it. Change a world predicate that "
+       "the other robot reacts to instead (a pass in flight, say), or model the change as a "
+       "team-level event."),
+    _e("GK605", "world event of a role played by several robots",
+       "An event of a role changes the world and so exists once in the team, but it reads "
+       "or changes a predicate each robot of that role has its own copy of, and several "
+       "robots play the role: which one's is meant? Declare the event in the team file, "
+       "naming `Robot.Name` for each robot it is about."),
+    _e("GK606", "declaration out of place in a team",
+       "A team spec starts with `team NAME`, names roles, the world and robots, and may add "
+       "events, exclusive groups, predicates of the world, constants, `initial`, `restrict`, "
+       "`terminal`, `check` and `reward`. Actions, tasks, `root` and imports belong to the "
+       "roles; `role`, `robot`, `world` and `restrict` belong to a team file only."),
     # -- learning: GK7xx
     _e("GK701", "no choice point to learn",
        "`gkdsl learn` tunes the weights of `choose` blocks, and the task it builds (--root, "

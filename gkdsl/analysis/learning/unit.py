@@ -27,7 +27,7 @@ from gkdsl.analysis.learning.projection import (
 from gkdsl.analysis.learning.qlearning import Learning, q_learning
 from gkdsl.analysis.learning.report import LearnReport, Row, header_lines
 from gkdsl.analysis.learning.settings import Settings
-from gkdsl.analysis.learning.spec import literal_condition, spec_choices
+from gkdsl.analysis.learning.spec import literal_condition
 from gkdsl.analysis.quantitative.ctmc.reach import reach
 from gkdsl.language import ir
 from gkdsl.net.model import Net
@@ -113,10 +113,14 @@ def _choice_points(spec: ir.Spec, net: Net) -> list[ChoicePoint]:
     """The spec's choice points that have alternatives in ``net``, in declared order."""
     present = {t.decision[0] for t in net.transitions if t.decision is not None}
     seen: dict[str, ChoicePoint] = {}
-    for choice in spec_choices(spec):
-        if choice.name in present and choice.name not in seen:
-            seen[choice.name] = ChoicePoint(choice.name, tuple(o.name for o in choice.options),
-                                            tuple(o.weight.value for o in choice.options))
+    for task in spec.tasks:
+        # a team robot's choice point is its own: `Keeper.LeaveOrStay` (layers._choice_name)
+        robot = spec.team.robot_of(task.name) if spec.team is not None else None
+        for choice in (s for s in ir.walk(task.body) if isinstance(s, ir.Choice)):
+            name = choice.name if robot is None else f"{robot}.{choice.name}"
+            if name in present and name not in seen:
+                seen[name] = ChoicePoint(name, tuple(o.name for o in choice.options),
+                                         tuple(o.weight.value for o in choice.options))
     return list(seen.values())
 
 
@@ -129,7 +133,7 @@ def unit_mdp(unit: Any, goal: tuple[Condition, str] | None = None,
     """
     spec, net = unit.spec, unit.net
     assert spec is not None and net is not None
-    root = unit.root or spec.root or ""
+    root = unit.root or spec.root or (spec.team.name if spec.team is not None else "")
     root_span = next((t.span for t in spec.tasks if t.name == root), spec.root_span)
     choice_points = _choice_points(spec, net)
     if not choice_points:
@@ -168,7 +172,8 @@ def learn_unit(unit: Any, settings: Settings, command: str,
     mdp, test = unit_mdp(unit, goal, max_states)
     built = time.perf_counter() - started
     assert unit.spec is not None
-    root = unit.root or unit.spec.root or ""
+    team = unit.spec.team
+    root = unit.root or unit.spec.root or (team.name if team is not None else "")
     report = learn(mdp, settings, spec=str(unit.path), root=root, command=command,
                    goal=test, build_seconds=built)
     if out is not None:

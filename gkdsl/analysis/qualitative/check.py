@@ -47,7 +47,7 @@ from gkdsl.analysis.qualitative.properties import (
 from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.language import ir
 from gkdsl.net.build import predicate_id, predicate_label
-from gkdsl.net.model import Net, Transition
+from gkdsl.net.model import Layer, Net, Transition
 
 REPORTED_DEAD_MARKINGS = 20  # with a shortest trace each; the count is always exact
 TERMINAL_SHOWN = 3  # terminal markings named in the text report
@@ -135,8 +135,25 @@ def _spec_claims(spec: ir.Spec, net: Net) -> tuple[Claim, ...]:
               for p in spec.predicates]
     claims += [Claim(f"exclusive group {g.name}: {' + '.join(g.members)} = 1",
                      tuple((m, 1) for m in g.members), 1) for g in spec.groups]
+    claims += _plan_claims(spec, net)
     ids = {p.id for p in net.places}
     return tuple(c for c in claims if all(pid in ids for pid, _ in c.weights))
+
+
+def _plan_claims(spec: ir.Spec, net: Net) -> list[Claim]:
+    """A team: each robot's plan holds one control token (its coordinator's places
+    but the `task.` and `action.` ones, which mark what runs), so no robot's plan
+    loses or copies a step, whatever the other robots do."""
+    if spec.team is None:
+        return []
+    claims = []
+    for robot in spec.team.robots:
+        places = [p.id for p in net.places if p.layer is Layer.COORDINATOR
+                  and p.label.startswith(f"{robot.name}.")]
+        if places:
+            claims.append(Claim(f"robot {robot.name}: one plan token in {len(places)} control "
+                                "places", tuple((pid, 1) for pid in places), 1))
+    return claims
 
 
 def target_from_net(net: Net, file: str) -> CheckTarget:
