@@ -21,6 +21,7 @@ ROOT = Path(__file__).resolve().parent.parent
 OUT = Path("generated/experiments")
 SPEC = "specs/goalkeeper.gk"
 SIM = ["--runs", "2000", "--seed", "7", "--horizon", "300"]
+TEAM = "specs/team.gk"
 
 
 def gkdsl(*args: str, stdout: Path | None = None) -> str:
@@ -104,6 +105,81 @@ def learning() -> None:
           stdout=OUT / "learn-BallInterception-paper-rewards.json")
 
 
+def team() -> None:
+    """The keeper alone vs the keeper and a defender (specs/team.gk), in one attack
+    (the keeper's Ball Interception, as Fig. 10) and over the whole half (GK Task)."""
+    gkdsl("learn", TEAM, "--root", "Keeper.BallInterception", "--format", "json",
+          stdout=OUT / "team-learn-BallInterception.json")
+    for name, spec, root in (("keeper", SPEC, ["--root", "GKTask"]), ("team", TEAM, [])):
+        gkdsl("simulate", spec, *root, *SIM, "--measure", "P(ever BallInGoal)",
+              "--format", "json", stdout=OUT / f"team-half-{name}-simulated.json")
+        gkdsl("analyze", spec, *root, "--measure", "P(ever BallInGoal)", "--format", "json",
+              stdout=OUT / f"team-half-{name}-exact.json")
+    _team_plot()
+
+
+def _team_figures() -> dict[str, float]:
+    """P(goal) of both set-ups, exact and simulated, from the files just written."""
+    alone = json.loads((ROOT / OUT / "learn-BallInterception.json").read_text())
+    duo = json.loads((ROOT / OUT / "team-learn-BallInterception.json").read_text())
+    out: dict[str, float] = {}
+    for who, doc in (("keeper", alone), ("team", duo)):
+        for when in ("before", "after", "optimal"):
+            out[f"{who}_{when}"] = doc[when]["p_goal"]
+            sim = doc[when].get("p_goal_simulated") or {}
+            out[f"{who}_{when}_sim"] = sim.get("estimate", float("nan"))
+            out[f"{who}_{when}_low"] = sim.get("low", float("nan"))
+            out[f"{who}_{when}_high"] = sim.get("high", float("nan"))
+        out[f"{who}_markings"] = doc["markings"]
+        out[f"{who}_decisions"] = doc["decision_markings"]
+        for kind in ("exact", "simulated"):
+            half = json.loads((ROOT / OUT / f"team-half-{who}-{kind}.json").read_text())
+            out[f"{who}_half_{kind}"] = _measure(half, "P(ever BallInGoal)")
+    return out
+
+
+def _measure(doc: dict[str, object], name: str) -> float:
+    """A measure from analyze's JSON (`conditions`) or simulate's (`measures`, mean)."""
+    exact = doc.get("conditions")
+    if isinstance(exact, dict) and name in exact:
+        return float(exact[name])
+    simulated = doc.get("measures")
+    if isinstance(simulated, dict) and name in simulated:
+        return float(simulated[name]["mean"])
+    raise KeyError(name)
+
+
+def _team_plot() -> None:
+    try:
+        import matplotlib
+    except ImportError:
+        print("no team plot: matplotlib is not installed", file=sys.stderr)
+        return
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    f = _team_figures()
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    whens = ("before", "after", "optimal")
+    for i, (who, label) in enumerate((("keeper", "keeper alone"),
+                                      ("team", "keeper + defender"))):
+        xs = [j + (i - 0.5) * 0.38 for j in range(len(whens))]
+        exact = [f[f"{who}_{w}"] for w in whens]
+        sim = [f[f"{who}_{w}_sim"] for w in whens]
+        err = [[s - f[f"{who}_{w}_low"] for w, s in zip(whens, sim, strict=True)],
+               [f[f"{who}_{w}_high"] - s for w, s in zip(whens, sim, strict=True)]]
+        ax.bar(xs, exact, width=0.36, label=f"{label}, exact")
+        ax.errorbar(xs, sim, yerr=err, fmt="k.", capsize=3,
+                    label="simulated, 95% interval" if i else None)
+    ax.set_xticks(range(len(whens)), ["spec weights", "learned", "optimal"])
+    ax.set_ylabel("P(goal) in one attack (Ball Interception)")
+    ax.set_ylim(0, 1)
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(ROOT / OUT / "team-p-goal.png", dpi=120, metadata={"Software": None})
+    plt.close(fig)
+
+
 def _column(name: str, key: str) -> list[float]:
     with (ROOT / OUT / f"{name}.csv").open(encoding="utf-8") as fh:
         return [float(row[key]) for row in csv.DictReader(fh)]
@@ -124,6 +200,7 @@ def write_readme() -> None:
         return (f"| {rewards} | {p['before']:.4f} | {p['after']:.4f} | {p['written']:.4f} | "
                 f"{p['optimal']:.4f} |")
 
+    team_rows = _team_readme(_team_figures())
     text = README.format(
         f7_catch=f7[0], f7_mid=f7[5], f7_kick=f7[-1], f8_catch=f8[0], f8_mid=f8[5],
         f8_kick=f8[-1], f9_leave=f9[-1], f9_stay=f9[0],
@@ -134,14 +211,30 @@ def write_readme() -> None:
         paper_row=row(paper, "the paper's alone: +100 GKHasBall, +100 BallStopped"),
         before=learned["before"]["p_goal"], after=learned["after"]["p_goal"],
         gap=learned["gap"]["value"], optimal_value=learned["optimal"]["value"],
-        paper_after=paper["after"]["p_goal"])
+        paper_after=paper["after"]["p_goal"]) + team_rows
     (ROOT / OUT / "README.md").write_text(text, encoding="utf-8")
+
+
+def _team_readme(f: dict[str, float]) -> str:
+    def cell(who: str, when: str) -> str:
+        return (f"{f[f'{who}_{when}']:.4f} ({f[f'{who}_{when}_sim']:.4f} "
+                f"[{f[f'{who}_{when}_low']:.4f}, {f[f'{who}_{when}_high']:.4f}])")
+
+    rows = "\n".join(
+        f"| {label} | {int(f[f'{who}_markings']):,} | {int(f[f'{who}_decisions']):,} | "
+        + " | ".join(cell(who, w) for w in ("before", "after", "optimal")) + " |"
+        for who, label in (("keeper", "keeper alone"), ("team", "keeper + defender")))
+    return TEAM_README.format(rows=rows, keeper_half=f["keeper_half_exact"],
+                              team_half=f["team_half_exact"],
+                              keeper_half_sim=f["keeper_half_simulated"],
+                              team_half_sim=f["team_half_simulated"])
 
 
 def main() -> None:
     (ROOT / OUT).mkdir(parents=True, exist_ok=True)
     sweeps()
     learning()
+    team()
     found = sensitivity()
     (ROOT / OUT / "sensitivity.json").write_text(json.dumps(found, indent=2) + "\n",
                                                 encoding="utf-8")
@@ -249,6 +342,38 @@ No rate in `specs/field.gk` or `specs/goalkeeper.gk` was tuned to match the
 paper. The rates are commented with what they stand for; the three the
 verdicts turn on are constants (`save_on_line`, `save_off_line`, `catch_rate`)
 that every command can override with `--set NAME=VALUE`.
+"""
+
+TEAM_README = """
+## The team: the keeper alone vs the keeper and a defender
+
+    gkdsl learn specs/team.gk --root Keeper.BallInterception --format json \\
+        > generated/experiments/team-learn-BallInterception.json
+    gkdsl analyze specs/team.gk --measure "P(ever BallInGoal)" --format json
+    gkdsl simulate specs/team.gk --runs 2000 --seed 7 --horizon 300 --measure "P(ever BallInGoal)"
+
+`specs/team.gk` puts the paper's goalkeeper (imported, unchanged) on the field
+with a defender (`specs/defender.gk`) that marks the attacker, tackles, and
+passes back to the keeper or clears upfield; the keeper's distribution is a real
+throw the defender can receive. One attack is the keeper's Ball Interception
+task (`--root Keeper.BallInterception`: it ends when the keeper holds the ball),
+the defender playing its whole role beside it; the keeper-alone row is Fig. 10's
+learning run. P(goal) exact (simulated, 95% interval), rewards as in each spec
+(the team adds +50 when the defender wins the ball):
+
+| set-up | markings | decision markings | spec weights | learned | optimal |
+|---|---|---|---|---|---|
+{rows}
+
+Over the whole half (GK Task, until the game ends), P(a goal is conceded):
+keeper alone {keeper_half:.4f} exact ({keeper_half_sim:.4f} simulated, to time 300),
+keeper and defender {team_half:.4f} ({team_half_sim:.4f}). The simulated figures
+run to time 300 of the 1,200 s half, so they are lower than the exact ones.
+
+The team's learning is joint: one decision MDP over the team's markings, the
+keeper's LeaveOrStay and KickOrCatch and the defender's PassOrClear decided
+wherever they open (docs/semantics.md, "Teams"). `team-p-goal.png` plots the
+table.
 """
 
 

@@ -49,10 +49,8 @@ class Unit:
 def parse_pass(u: Unit) -> Unit:
     modules = parse(u.path, u.sources)
     if is_team(modules[-1]):
-        if u.root is not None:
-            raise error("GK104", "--root does not apply to a team: each robot's role names "
-                        "its root (--robot compiles one robot with the world)")
-        flat, team = flatten(modules[-1], u.sources, u.robot)
+        # --root Robot.Task: that robot's plan is that task of its role
+        flat, team = flatten(modules[-1], u.sources, u.robot, u.root)
         return replace(u, modules=flat, team=team)
     if u.robot is not None:
         raise error("GK602", f"--robot {u.robot}: {u.path} is not a team spec")
@@ -72,8 +70,18 @@ def resolve_pass(u: Unit) -> Unit:
 def layers_pass(u: Unit) -> Unit:
     assert u.spec is not None
     if u.spec.team is not None:
+        _known_team_root(u.spec, u.spec.team)
         return replace(u, layers=build_team_layers(u.spec, u.spec.team))
     return replace(u, layers=build_layers(u.spec, u.root))
+
+
+def _known_team_root(spec: ir.Spec, team: ir.Team) -> None:
+    tasks = {t.name for t in spec.tasks}
+    for robot in team.robots:
+        if robot.root not in tasks:
+            known = ", ".join(t for t in tasks if t.startswith(f"{robot.name}.")) or "none"
+            raise error("GK104", f"unknown root task '{robot.root}' for robot {robot.name}",
+                        None, f"tasks of {robot.name}: {known}")
 
 
 def merge_pass(u: Unit) -> Unit:

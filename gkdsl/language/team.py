@@ -351,12 +351,19 @@ class _Flattener:
         return [ast.Module(m.file, tuple(_restricted(i, extra) for i in m.items))
                 for m in modules]
 
-    def robot_plans(self) -> tuple[ir.Robot, ...]:
+    def robot_plans(self, override: str | None) -> tuple[ir.Robot, ...]:
+        """Each robot's plan: its role's root, or `--root Robot.Task`."""
         plans = []
+        head, _, task = (override or "").partition(".")
+        if override is not None and (head not in self.robots or not task):
+            known = ", ".join(self.robots) or "none"
+            self.err("GK104", f"--root {override}: a team's root is Robot.Task, one of "
+                     f"its robots' tasks", None, f"robots of the team: {known}")
         for role in self.roles.values():
-            root = next((i.name.text for m in role.modules[-1:] for i in m.items
-                         if isinstance(i, ast.Root)), None)
+            own = next((i.name.text for m in role.modules[-1:] for i in m.items
+                        if isinstance(i, ast.Root)), None)
             for robot in role.robots:
+                root = task if head == robot.name.text and task else own
                 if root is None:
                     self.err("GK105", f"role {role.decl.name.text} declares no root task, so "
                              f"robot {robot.name.text} has no plan", role.decl.span)
@@ -380,21 +387,21 @@ def _restricted(item: ast.Item, extra: dict[str, list[ast.Literal]]) -> ast.Item
 
 
 def flatten(team: ast.Module, sources: SourceCache, only: str | None = None,
-            only_span: Span | None = None) -> tuple[tuple[ast.Module, ...], ir.Team]:
+            root: str | None = None) -> tuple[tuple[ast.Module, ...], ir.Team]:
     """The modules resolve reads for a team file, and its robots; raises GkError."""
     f = _Flattener(team, sources, only)
     f.read_header()
     if only is not None and only not in f.robots:
         known = ", ".join(f.robots) or "none"
         raise GkError(Diagnostic("GK602", f"--robot {only}: the team places no robot "
-                                 f"'{only}'", only_span, (f"robots of the team: {known}",)))
+                                 f"'{only}'", None, (f"robots of the team: {known}",)))
     out: list[ast.Module] = list(f.world_modules)
     seen: set[str] = set()
     for role in f.roles.values():
         f.flatten_role(role, out, seen)
     out.append(ast.Module(team.file, tuple(f.team_items())))
     out = f.restrict(out)
-    robots = f.robot_plans()
+    robots = f.robot_plans(root)
     if f.errors:
         raise GkError(*f.errors)
     return tuple(out), ir.Team(team.items[0].name.text, robots)  # type: ignore[union-attr]
