@@ -76,7 +76,7 @@ def layers_pass(u: Unit) -> Unit:
 
 
 def _known_team_root(spec: ir.Spec, team: ir.Team) -> None:
-    tasks = {t.name for t in spec.tasks}
+    tasks = [t.name for t in spec.tasks]  # a list: the note's order is the spec's
     for robot in team.robots:
         if robot.root not in tasks:
             known = ", ".join(t for t in tasks if t.startswith(f"{robot.name}.")) or "none"
