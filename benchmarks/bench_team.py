@@ -79,7 +79,7 @@ def symmetry(spec: str, a: str, b: str) -> None:
     import numpy as np
 
     from gkdsl.analysis.graph import Semantics
-    from gkdsl.analysis.statespace import build_graph
+    from gkdsl.analysis.statespace.explorer import build_graph
     from gkdsl.compile.pipeline import ANALYSE, compile_spec
 
     net = compile_spec(ROOT / spec, passes=ANALYSE).net

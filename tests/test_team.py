@@ -17,7 +17,7 @@ from util import DATA, ROOT, run_gkdsl
 
 from gkdsl.analysis.graph import Semantics
 from gkdsl.analysis.qualitative.check import run_check, target_from_spec
-from gkdsl.analysis.statespace import build_graph
+from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.compile.pipeline import ANALYSE, compile_spec
 from gkdsl.language.team import local
 from gkdsl.net.model import Kind, Layer
