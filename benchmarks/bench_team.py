@@ -9,7 +9,9 @@ and one defender (specs/team.gk), the keeper and two defenders
 ``gkdsl analyze --format json`` run as the user runs them, each in its own child
 under ``/usr/bin/time``: markings and edges of the reachability graph, wall
 seconds and the child's peak resident memory. A command that runs past
-``--budget`` seconds or ``--max-states`` markings is reported as such.
+``--budget`` seconds or its state limit (``--max-states`` for check,
+``--analyze-max-states`` for analyze, lower because the chain and its LU take
+about 2 KB per marking) is reported as such.
 
 ``--symmetry``: where two robots play one role, swapping them maps the team's
 graph onto itself; a symmetry reduction would store one marking per orbit.
@@ -60,13 +62,15 @@ def _run(command: str, spec: str, budget: float, max_states: int) -> dict[str, o
     return out
 
 
-def table(names: list[str], budget: float, max_states: int) -> None:
+def table(names: list[str], budget: float, max_states: int, analyze_max: int) -> None:
     print(f"{'team':<22} {'command':<8} {'markings':>11} {'edges':>11} {'wall s':>8} "
           f"{'peak MB':>8}  status")
     for key in names:
         label, spec = TEAMS[key]
         for command in ("check", "analyze"):
-            r = _run(command, spec, budget, max_states)
+            # analyze holds ~2 KB per marking (the chain, its LU): a lower limit
+            # stops it before it would take the machine's memory
+            r = _run(command, spec, budget, max_states if command == "check" else analyze_max)
             states = f"{r['states']:,}" if r.get("states") else "-"
             edges = f"{r['edges']:,}" if r.get("edges") else "-"
             peak = f"{r['peak_mb']:.0f}" if "peak_mb" in r else "-"
@@ -115,7 +119,8 @@ def _swap(label: str, a: str, b: str) -> str:
 def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("--budget", type=float, default=900.0, help="seconds per command")
-    p.add_argument("--max-states", type=int, default=30_000_000)
+    p.add_argument("--max-states", type=int, default=30_000_000, help="for check")
+    p.add_argument("--analyze-max-states", type=int, default=3_000_000)
     p.add_argument("--only", nargs="*", default=list(TEAMS), choices=list(TEAMS))
     p.add_argument("--symmetry", action="store_true")
     args = p.parse_args()
@@ -124,7 +129,7 @@ def main() -> None:
         if "three" in args.only:
             symmetry(TEAMS["three"][1], "Left", "Right")
         return
-    table(args.only, args.budget, args.max_states)
+    table(args.only, args.budget, args.max_states, args.analyze_max_states)
 
 
 if __name__ == "__main__":

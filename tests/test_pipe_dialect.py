@@ -14,14 +14,16 @@ from pathlib import Path
 import pytest
 from util import ROOT, run_gkdsl
 
-TARGETS = [[], ["--root", "LeaveGoal"], ["--root", "BallInterception"]]
+GOALKEEPER, TEAM = "specs/goalkeeper.gk", "specs/team.gk"
+TARGETS = [[GOALKEEPER], [GOALKEEPER, "--root", "LeaveGoal"],
+           [GOALKEEPER, "--root", "BallInterception"], [TEAM]]
 
 
-@pytest.fixture(scope="module", params=TARGETS, ids=lambda t: " ".join(t) or "GKTask")
+@pytest.fixture(scope="module", params=TARGETS,
+                ids=lambda t: " ".join(t[1:]) or ("team" if t[0] == TEAM else "GKTask"))
 def pipe_file(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("pipe")
-    result = run_gkdsl("compile", "specs/goalkeeper.gk", *request.param, "-o", out,
-                       "--format", "pipe")
+    result = run_gkdsl("compile", *request.param, "-o", out, "--format", "pipe")
     assert result.returncode == 0, result.stderr
     (path,) = out.glob("*.pipe.xml")
     return path
@@ -110,6 +112,10 @@ def test_ids_read_well(pipe_file: Path) -> None:
     net = ET.parse(pipe_file).getroot().find("net")
     assert net is not None
     ids = {p.get("id") for p in net.findall("place")}
+    if pipe_file.name.startswith("team"):  # a team's: each robot's own, the world's plain
+        assert {"Keeper.GKInGoal", "NOT_Keeper.GKInGoal", "action.Keeper.CatchBall",
+                "task.Keeper.LeaveGoal", "Back.DefHasBall", "BallStopped"} <= ids
+        return
     assert {"GKInGoal", "NOT_GKInGoal", "action.CatchBall", "task.LeaveGoal"} <= ids
 
 
