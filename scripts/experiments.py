@@ -108,8 +108,9 @@ def learning() -> None:
 def team() -> None:
     """The keeper alone vs the keeper and a defender (specs/team.gk), in one attack
     (the keeper's Ball Interception, as Fig. 10) and over the whole half (GK Task)."""
-    gkdsl("learn", TEAM, "--root", "Keeper.BallInterception", "--format", "json",
-          stdout=OUT / "team-learn-BallInterception.json")
+    # 3 repeats, not Fig. 10's 10: the team's MDP takes minutes to build and 4 GB
+    gkdsl("learn", TEAM, "--root", "Keeper.BallInterception", "--repeats", "3",
+          "--format", "json", stdout=OUT / "team-learn-BallInterception.json")
     for name, spec, root in (("keeper", SPEC, ["--root", "GKTask"]), ("team", TEAM, [])):
         gkdsl("simulate", spec, *root, *SIM, "--measure", "P(ever BallInGoal)",
               "--format", "json", stdout=OUT / f"team-half-{name}-simulated.json")
@@ -347,7 +348,7 @@ that every command can override with `--set NAME=VALUE`.
 TEAM_README = """
 ## The team: the keeper alone vs the keeper and a defender
 
-    gkdsl learn specs/team.gk --root Keeper.BallInterception --format json \\
+    gkdsl learn specs/team.gk --root Keeper.BallInterception --repeats 3 --format json \\
         > generated/experiments/team-learn-BallInterception.json
     gkdsl analyze specs/team.gk --measure "P(ever BallInGoal)" --format json
     gkdsl simulate specs/team.gk --runs 2000 --seed 7 --horizon 300 --measure "P(ever BallInGoal)"
@@ -358,8 +359,9 @@ passes back to the keeper or clears upfield; the keeper's distribution is a real
 throw the defender can receive. One attack is the keeper's Ball Interception
 task (`--root Keeper.BallInterception`: it ends when the keeper holds the ball),
 the defender playing its whole role beside it; the keeper-alone row is Fig. 10's
-learning run. P(goal) exact (simulated, 95% interval), rewards as in each spec
-(the team adds +50 when the defender wins the ball):
+learning run (10 repeats of 10,000 episodes; the team's, 3 repeats). P(goal)
+exact (simulated, 95% interval), rewards as in each spec (the team adds +50 when
+the defender wins the ball):
 
 | set-up | markings | decision markings | spec weights | learned | optimal |
 |---|---|---|---|---|---|
