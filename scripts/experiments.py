@@ -131,11 +131,14 @@ def _team_figures() -> dict[str, float]:
             out[f"{who}_{when}_sim"] = sim.get("estimate", float("nan"))
             out[f"{who}_{when}_low"] = sim.get("low", float("nan"))
             out[f"{who}_{when}_high"] = sim.get("high", float("nan"))
-        out[f"{who}_markings"] = doc["markings"]
-        out[f"{who}_decisions"] = doc["decision_markings"]
+        out[f"{who}_markings"] = doc["markings"]["states"]
+        out[f"{who}_decisions"] = doc["markings"]["decision"]
         for kind in ("exact", "simulated"):
             half = json.loads((ROOT / OUT / f"team-half-{who}-{kind}.json").read_text())
             out[f"{who}_half_{kind}"] = _measure(half, "P(ever BallInGoal)")
+            if kind == "simulated":
+                interval = half["measures"]["P(ever BallInGoal)"]
+                out[f"{who}_half_low"], out[f"{who}_half_high"] = interval["low"], interval["high"]
     return out
 
 
@@ -225,10 +228,9 @@ def _team_readme(f: dict[str, float]) -> str:
         f"| {label} | {int(f[f'{who}_markings']):,} | {int(f[f'{who}_decisions']):,} | "
         + " | ".join(cell(who, w) for w in ("before", "after", "optimal")) + " |"
         for who, label in (("keeper", "keeper alone"), ("team", "keeper + defender")))
-    return TEAM_README.format(rows=rows, keeper_half=f["keeper_half_exact"],
-                              team_half=f["team_half_exact"],
-                              keeper_half_sim=f["keeper_half_simulated"],
-                              team_half_sim=f["team_half_simulated"])
+    shown = ("half", "_before", "_after")
+    return TEAM_README.format(rows=rows, **{k: v for k, v in f.items()
+                                            if any(w in k for w in shown)})
 
 
 def main() -> None:
@@ -367,10 +369,20 @@ the defender wins the ball):
 |---|---|---|---|---|---|
 {rows}
 
+- With the spec's weights the defender lowers P(goal) in an attack from
+  {keeper_before:.3f} to {team_before:.3f}: it wins balls in the penalty area
+  that the keeper alone only meets as shots.
+- Learned, the two come close ({keeper_after:.3f} alone, {team_after:.3f} with
+  the defender): once the keeper's own choices are learned it concedes little in
+  an attack, and the defender's tackles add less than they do to the spec's
+  weights.
+
 Over the whole half (GK Task, until the game ends), P(a goal is conceded):
-keeper alone {keeper_half:.4f} exact ({keeper_half_sim:.4f} simulated, to time 300),
-keeper and defender {team_half:.4f} ({team_half_sim:.4f}). The simulated figures
-run to time 300 of the 1,200 s half, so they are lower than the exact ones.
+keeper alone {keeper_half_exact:.4f} exact ({keeper_half_simulated:.4f} simulated
+[{keeper_half_low:.4f}, {keeper_half_high:.4f}]), keeper and defender
+{team_half_exact:.4f} ({team_half_simulated:.4f} [{team_half_low:.4f},
+{team_half_high:.4f}]). The runs stop at time 300 of the 1,200 s half; the goals
+they miss after that are within their intervals (most goals come early).
 
 The team's learning is joint: one decision MDP over the team's markings, the
 keeper's LeaveOrStay and KickOrCatch and the defender's PassOrClear decided
