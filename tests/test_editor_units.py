@@ -32,7 +32,7 @@ from gkdsl.language.symbols import symbol_table  # noqa: E402
 
 @pytest.fixture
 def specs(tmp_path: Path) -> Path:
-    for name in ("goalkeeper.gk", "field.gk"):
+    for name in ("goalkeeper.gk", "field.gk", "field_world.gk"):
         shutil.copy(ROOT / "specs" / name, tmp_path / name)
     return tmp_path
 
@@ -108,7 +108,8 @@ def test_every_feature_answers_on_mutated_specs(
         seed: str, changes: list[Mutation], spots: list[tuple[int, int]],
         tmp_path_factory: pytest.TempPathFactory) -> None:
     work = tmp_path_factory.mktemp("mutated")
-    (work / "field.gk").write_text(SEEDS["field.gk"], encoding="utf-8")
+    for name in ("field.gk", "field_world.gk"):  # what the seeds import
+        (work / name).write_text(SEEDS[name], encoding="utf-8")
     text = SEEDS[seed]
     for change in changes:
         text = change.apply(text)

@@ -86,7 +86,8 @@ def test_scrambled_shipped_specs_format_back_to_the_same_nets(
         (work / spec.name).write_text(data.draw(scrambled(spec.read_text(encoding="utf-8"))),
                                       encoding="utf-8")
     for spec in SPECS:
-        if spec.name != "field.gk":  # field.gk has no task to build; it is built as an import
+        # field.gk and field_world.gk have no task to build; they are built as imports
+        if spec.name not in ("field.gk", "field_world.gk"):
             assert_formats_well(work / spec.name)
     field = (work / "field.gk").read_text(encoding="utf-8")
     formatted = format_text(field)

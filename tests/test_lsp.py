@@ -26,7 +26,7 @@ SPECS = ROOT / "specs"
 
 @pytest.fixture
 def specs(tmp_path: Path) -> Path:
-    for name in ("goalkeeper.gk", "field.gk"):
+    for name in ("goalkeeper.gk", "field.gk", "field_world.gk"):
         shutil.copy(SPECS / name, tmp_path / name)
     return tmp_path
 
@@ -101,10 +101,10 @@ def test_an_error_in_an_import_shows_in_the_importer_and_in_the_import(
     assert d["code"] == "GK002" and d["message"].startswith("in field.gk: unexpected '}'")
     (where,) = d["relatedInformation"]
     assert where["location"]["uri"] == field.resolve().as_uri()
-    assert where["location"]["range"]["start"] == {"line": 30, "character": 0}
+    assert where["location"]["range"]["start"] == {"line": 27, "character": 0}
     field_uri = client.open(field)
     (own,) = client.diagnostics(field_uri)
-    assert own["code"] == "GK002" and own["range"]["start"] == {"line": 30, "character": 0}
+    assert own["code"] == "GK002" and own["range"]["start"] == {"line": 27, "character": 0}
     # fixing the import in the editor clears both
     client.change(field_uri, (SPECS / "field.gk").read_text(encoding="utf-8"), 2)
     assert client.diagnostics(field_uri) == []
@@ -120,8 +120,9 @@ def test_a_changed_file_is_checked_again_without_reading_its_imports_again(
         assert client.diagnostics(uri) == []
     stats = client.request("gkdsl/stats", None)
     field, gk = str((specs / "field.gk").resolve()), str((specs / "goalkeeper.gk").resolve())
-    assert stats["reads"] == {field: 1}  # goalkeeper.gk's text comes from the editor
-    assert stats["parses"] == {gk: 4, field: 1}
+    world = str((specs / "field_world.gk").resolve())  # field.gk's own import
+    assert stats["reads"] == {field: 1, world: 1}  # goalkeeper.gk's text comes from the editor
+    assert stats["parses"] == {gk: 4, field: 1, world: 1}
 
 
 # -- hover -------------------------------------------------------------------------------
@@ -141,11 +142,11 @@ def test_hover_says_what_a_name_is_and_how_it_is_declared(
     assert "- rate of `BallStopped`: save_on_line (= 0.6)" in hover(
         client, uri, text, "DefendOnGoalLine until")
     assert hover(client, uri, text, "GKHasBall", 3) == (
-        "**predicate** `GKHasBall`\n\n- initially **false**\n\n_declared in field.gk:22_")
+        "**predicate** `GKHasBall`\n\n- initially **false**\n\n_declared in field.gk:19_")
     assert hover(client, uri, text, "BallInPenaltyArea:") == (
         "**predicate** `BallInPenaltyArea`\n\n- initially **true** (declared `= true`)\n"
         "- in exclusive group `BallZone` { BallInGoal, BallInCloseGoal, BallInPenaltyArea, "
-        "BallInOffGoal }\n\n_declared in field.gk:13_")
+        "BallInOffGoal }\n\n_declared in field_world.gk:13_")
     assert hover(client, uri, text, "GKLosesSightOfBall") == (
         "**event** `GKLosesSightOfBall`\n\n- when: `GKSeeBall, not GKHasBall`\n"
         "- then: `not GKSeeBall`\n- rate: 0.0167\n\n_declared in goalkeeper.gk:23_")
@@ -183,7 +184,7 @@ def test_definition_goes_to_the_declaration_across_imports(
     assert found == {"uri": uri, "range": lsp_range(66, 7, 66, 16)}
     found = client.request("textDocument/definition", doc(uri, at(text, "GKHasBall", 3)))
     assert found == {"uri": (specs / "field.gk").resolve().as_uri(),
-                     "range": lsp_range(21, 10, 21, 19)}
+                     "range": lsp_range(18, 10, 18, 19)}
     found = client.request("textDocument/definition", doc(uri, at(text, '"field.gk"', 0, 3)))
     assert found == {"uri": (specs / "field.gk").resolve().as_uri(),
                      "range": lsp_range(0, 0, 0, 1)}
@@ -199,7 +200,7 @@ def test_references_list_every_use_across_imports(client: LspClient, specs: Path
         **doc(uri, at(text, "GKInPosition")), "context": {"includeDeclaration": False}})
     field = (specs / "field.gk").resolve().as_uri()
     assert sorted((r["uri"] == field, r["range"]["start"]["line"]) for r in refs) == [
-        (False, 39), (False, 40), (False, 50), (True, 87), (True, 88)]
+        (False, 39), (False, 40), (False, 50), (True, 79), (True, 80)]
 
 
 def _code_occurrences(text: str, name: str) -> int:
