@@ -139,7 +139,8 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
         spec = run_passes(args.spec, None, (parse_pass, resolve_pass), sources,
                           search=args.import_path).spec
         assert spec is not None
-        root = default_root(spec)
+        # a team has no root: every robot's plan is in its net, every choice point learned
+        root = None if spec.team is not None else default_root(spec)
     net, unit = load_net(args.spec, root, sources, args.werror, args.set,
                          args.import_path)
     if args.reward:
