@@ -141,24 +141,9 @@ def _gkdsl(name: str, repeat: int) -> Result:
 
 def _stormpy(name: str, repeat: int) -> Result:
     import stormpy
-    import stormpy.gspn as gspn
+    from storm_net import storm_jani
 
-    net = _net(name)
-    builder = gspn.GspnBuilder()
-    builder.set_gspn_name(name)
-    place = {
-        p.id: builder.add_place(capacity=None, initial_tokens=p.initial, name=p.id)
-        for p in net.places
-    }
-    trans = {t.id: builder.add_timed_transition(0, 1.0, name=t.id) for t in net.transitions}
-    for arc in net.arcs:
-        if arc.inhibitor:
-            builder.add_inhibition_arc(place[arc.source], trans[arc.target], arc.weight)
-        elif arc.source in place:
-            builder.add_input_arc(place[arc.source], trans[arc.target], arc.weight)
-        else:
-            builder.add_output_arc(trans[arc.source], place[arc.target], arc.weight)
-    jani, _ = gspn.build_jani_model(builder.build_gspn())
+    jani = storm_jani(_net(name), name)
     base = _peak_start()
     best, cpu, peak = float("inf"), float("inf"), 0.0
     for i in range(repeat):

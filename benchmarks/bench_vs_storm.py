@@ -111,24 +111,11 @@ def storm(net: Path, timeout: float) -> Run:
 def storm_child(path: Path) -> None:
     """The Storm side, run as its own process: read, build the GSPN, JANI, explicit CTMC."""
     import stormpy
-    import stormpy.gspn as gspn
+    from storm_net import storm_jani
 
     from gkdsl.net.pnml.read import read_pnml
 
-    net = read_pnml(path)
-    builder = gspn.GspnBuilder()
-    builder.set_gspn_name(path.parent.name or path.stem)
-    place = {p.id: builder.add_place(capacity=None, initial_tokens=p.initial, name=p.id)
-             for p in net.places}
-    trans = {t.id: builder.add_timed_transition(0, 1.0, name=t.id) for t in net.transitions}
-    for arc in net.arcs:
-        if arc.inhibitor:
-            builder.add_inhibition_arc(place[arc.source], trans[arc.target], arc.weight)
-        elif arc.source in place:
-            builder.add_input_arc(place[arc.source], trans[arc.target], arc.weight)
-        else:
-            builder.add_output_arc(trans[arc.source], place[arc.target], arc.weight)
-    jani, _ = gspn.build_jani_model(builder.build_gspn())
+    jani = storm_jani(read_pnml(path), path.parent.name or path.stem)
     model = stormpy.build_model(jani)
     print(model.nr_states, model.nr_transitions)
 
