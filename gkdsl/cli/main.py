@@ -69,6 +69,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("gkdsl: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
+        _stdout_gone()
         return EXIT_OK
     except RecursionError:
         # The spec's own nesting is measured before it is expanded (a positioned GK007);
@@ -91,8 +92,19 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _bad_input(diagnostics: list[Diagnostic], sources: SourceCache, args: list[str]) -> int:
     emit(diagnostics, sources)
     if wants_json(args):
-        print(json_errors(diagnostics))
+        try:
+            print(json_errors(diagnostics), flush=True)
+        except BrokenPipeError:  # the reader stopped early (`| head`): the exit status says it
+            _stdout_gone()
     return EXIT_BAD_INPUT
+
+
+def _stdout_gone() -> None:
+    """Point stdout at /dev/null, so that the interpreter's last flush of a pipe whose
+    reader has gone does not print a traceback of its own."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    os.close(devnull)
 
 
 if __name__ == "__main__":
