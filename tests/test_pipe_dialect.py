@@ -121,15 +121,16 @@ def test_ids_read_well(pipe_file: Path) -> None:
 
 @pytest.mark.skipif(not os.environ.get("GKDSL_PIPE_READ"),
                     reason="set GKDSL_PIPE_READ to a PIPE 5 reader command to run")
-@pytest.mark.parametrize("root", TARGETS, ids=lambda t: " ".join(t) or "GKTask")
+@pytest.mark.parametrize("root", TARGETS,
+                         ids=lambda t: " ".join(t[1:]) or ("team" if t[0] == TEAM else "GKTask"))
 def test_pipe_5_reader_loads_it(root: list[str], tmp_path: Path) -> None:
     """With PIPE 5 built beside the project, its own reader loads every file, the full
     net's and each layer's, with the right counts and every arc's bend points."""
-    result = run_gkdsl("compile", "specs/goalkeeper.gk", *root, "-o", tmp_path,
-                       "--format", "pipe", "--layers")
+    result = run_gkdsl("compile", *root, "-o", tmp_path, "--format", "pipe", "--layers")
     assert result.returncode == 0, result.stderr
     files = sorted(tmp_path.glob("*.pipe.xml"))
-    assert len(files) == 4
+    # the full net and its layers: three for one robot; the world and two per robot of a team
+    assert len(files) == (1 + 1 + 2 * 2 if root[0] == TEAM else 1 + 3)
     for path in files:
         _pipe_5_reads(path)
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from gkdsl.compile.layout.geometry import LINE, SIZE, label_width, nodes_of
 from gkdsl.compile.layout.place import MARGIN, NAME_X
-from gkdsl.net.model import Net
+from gkdsl.net.model import Arc, Net, Place, Transition
 
 SHELF = 2000.0  # px: a shelf takes blocks until it is this wide
 BLOCK_GAP = 60.0
@@ -40,10 +40,20 @@ def pieces(net: Net) -> list[Net]:
         first.setdefault(find(n.id), i)
     if len(first) == 1:
         return [net]
+    # One pass over each kind of node, not one per piece: a net of thousands of lone
+    # predicates has thousands of pieces.
     roots = sorted(first, key=first.__getitem__)
-    return [net.with_nodes(places=tuple(p for p in net.places if find(p.id) == r),
-                           transitions=tuple(t for t in net.transitions if find(t.id) == r),
-                           arcs=tuple(a for a in net.arcs if find(a.source) == r))
+    places: dict[str, list[Place]] = {r: [] for r in roots}
+    transitions: dict[str, list[Transition]] = {r: [] for r in roots}
+    arcs: dict[str, list[Arc]] = {r: [] for r in roots}
+    for p in net.places:
+        places[find(p.id)].append(p)
+    for t in net.transitions:
+        transitions[find(t.id)].append(t)
+    for a in net.arcs:
+        arcs[find(a.source)].append(a)
+    return [net.with_nodes(places=tuple(places[r]), transitions=tuple(transitions[r]),
+                           arcs=tuple(arcs[r]))
             for r in roots]
 
 
