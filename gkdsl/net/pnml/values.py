@@ -85,15 +85,7 @@ def position_of(node: Element) -> tuple[float, float] | None:
     """``<graphics><position x y/>``; absent is fine, present but broken is not."""
     graphics = node.child("graphics")
     position = graphics.child("position") if graphics is not None else None
-    if position is None:
-        return None
-    coordinates: list[float] = []
-    for axis in ("x", "y"):
-        text = position.attrs.get(axis, "").strip()
-        if NUMBER.fullmatch(text) is None:
-            raise bad(f"position {axis} is not a number: '{text}'", position)
-        coordinates.append(float(text))
-    return coordinates[0], coordinates[1]
+    return None if position is None else point(position)
 
 
 def node_id_of(node: Element) -> str:
