@@ -11,9 +11,10 @@ A test arc pair (to a place and back) is one link: both arcs share its route.
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
-
-import igraph
+from functools import cache
+from typing import Any
 
 # Barycentre sweeps: 10, 30, 100 and 300 gave the same crossings on every goalkeeper
 # net and layer; the rows (rank.py) decide more than the sweeps do.
@@ -45,12 +46,34 @@ def order(nodes: list[str], rank: dict[str, int], arcs: list[tuple[str, str]],
         key = (s, t) if rank[s] < rank[t] else (t, s)
         pairs.setdefault(key, len(pairs))
     edges = [(index[u], index[v]) for u, v in pairs]
-    g = igraph.Graph(n=len(nodes), edges=edges, directed=True)
+    g = _igraph().Graph(n=len(nodes), edges=edges, directed=True)
     laid = g.layout_sugiyama(layers=[rank[n] for n in nodes], maxiter=SWEEPS)
     x = {n: float(laid[index[n]][0]) for n in nodes}
     links = tuple(Link(u, v, _per_row((x[u], rank[u]), route, (x[v], rank[v])))
                   for (u, v), route in zip(pairs, laid.edge_routing, strict=True))
     return Ordering(x, links, pairs, back)
+
+
+@cache
+def _igraph() -> Any:
+    """igraph, imported when the first net is laid out, without matplotlib.
+
+    At import, igraph's drawing code imports ``matplotlib.pyplot`` whenever
+    matplotlib is installed (the ``plot`` extra): 0.7 s of every compile, and of
+    ``check`` on a PNML file, for plotting that gkdsl never asks igraph for. A
+    ``None`` in ``sys.modules`` makes that import fail, so igraph falls back to its
+    stand-in; the entry is taken out again at once, so a later ``import matplotlib``
+    (the experiments' plots) works as usual.
+    """
+    if "matplotlib" in sys.modules:
+        import igraph
+        return igraph
+    sys.modules["matplotlib"] = None  # type: ignore[assignment]
+    try:
+        import igraph
+    finally:
+        del sys.modules["matplotlib"]
+    return igraph
 
 
 def _per_row(start: tuple[float, int], route: list[list[float]],
