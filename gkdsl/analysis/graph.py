@@ -27,8 +27,10 @@ class ReachabilityGraph:
     net: Net
     semantics: Semantics
     markings: np.ndarray  # (states, places), unsigned integers
-    src: np.ndarray  # (edges,) int64 state index
-    dst: np.ndarray  # (edges,) int64 state index
+    # (edges,) state indices: int32 from build_graph while the states fit in it (always
+    # below 2**31), int64 beyond; multiply them only after widening (src * n overflows)
+    src: np.ndarray
+    dst: np.ndarray
     transition: np.ndarray  # (edges,) int32 index into net.transitions
     vanishing: np.ndarray  # (states,) bool: an immediate transition is enabled (GSPN)
     # The BFS tree of statespace.explorer.build_graph (None for graphs built elsewhere):

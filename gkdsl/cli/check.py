@@ -24,6 +24,7 @@ from gkdsl.cli.common import (
     flag_condition,
     inputs_of,
     load_net,
+    reuse_freed_memory,
 )
 from gkdsl.cli.output import dumps as strict_json
 from gkdsl.source.diagnostics import GkError, SourceCache
@@ -101,19 +102,20 @@ class _Progress:
 def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
                ) -> CheckReport:
     from gkdsl.analysis.qualitative import check as checking
-    from gkdsl.compile.pipeline import Unit
 
     net, unit = load_net(target_path, args.root, sources, args.werror, args.set,
                          args.import_path)
     if isinstance(unit, Path):
         target = checking.target_from_net(net, str(target_path))
     else:
-        assert isinstance(unit, Unit) and unit.spec is not None
-        target = checking.target_from_spec(unit.spec, net)
+        spec = getattr(unit, "spec", None)  # a compiled Unit (its import is for specs)
+        assert spec is not None
+        target = checking.target_from_spec(spec, net)
     terminals = tuple(flag_condition(net, t) for t in args.terminal or ())
     target = replace(target, properties=target.properties + _flag_properties(args, net),
                      terminals=target.terminals + terminals)
     progress = _Progress() if sys.stderr.isatty() else None
+    reuse_freed_memory()
     try:
         return checking.run_check(target, Semantics(args.semantics), args.max_states, progress)
     finally:

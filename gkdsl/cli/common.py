@@ -297,11 +297,12 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
              werror: bool = False, constants: Sequence[tuple[str, float]] = (),
              search: Sequence[Path] = ()) -> tuple[Net, object]:
     """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
-    from gkdsl.compile.pipeline import ANALYSE, compile_spec
     from gkdsl.net.pnml.read import read_pnml
     from gkdsl.source.diagnostics import render
 
     if target.suffix == ".gk":
+        from gkdsl.compile.pipeline import ANALYSE, compile_spec  # for specs only
+
         unit = compile_spec(target, root, sources, constants, ANALYSE, search)
         for w in unit.warnings:
             print(render(w, sources), file=sys.stderr)
@@ -346,3 +347,25 @@ def default_measures(unit: object, net: Net) -> list[str]:
     conditions = [*unit.spec.terminals, *(r.condition for r in unit.spec.rewards)]
     texts = list(dict.fromkeys(ir.describe(c) for c in conditions))
     return [m for text in texts for m in (f"P(ever {text})", f"time(ever {text})")]
+
+
+def reuse_freed_memory() -> None:
+    """Let glibc keep freed blocks for the next allocation instead of unmapping them.
+
+    By default a block above a dynamic threshold is mapped afresh on every allocation
+    and unmapped on free, and the top of the heap is handed back; each 4 KB page of a
+    new array then costs a page fault on first touch. Building a graph of millions of
+    states allocates and frees hundreds of megabytes of arrays (the growing store and
+    index, each batch's temporaries), so the faults cost a large share of the run
+    (HouseConstruction-PT-00005: 120,000 faults and 0.8 s of system time, against
+    38,000 and about 0.3 s with this; the same peak memory). Elsewhere than glibc
+    this does nothing.
+    """
+    import ctypes
+
+    try:
+        mallopt = ctypes.CDLL(None).mallopt
+    except (OSError, AttributeError):
+        return
+    mallopt(-3, 32 << 20)  # M_MMAP_THRESHOLD: blocks up to 32 MB come from the heap
+    mallopt(-1, 1 << 30)  # M_TRIM_THRESHOLD: keep up to 1 GB of freed heap for reuse

@@ -40,7 +40,6 @@ from gkdsl.cli.common import (
     workers_of,
 )
 from gkdsl.cli.output import dumps as strict_json
-from gkdsl.language.resolve import MAX_NUMBER
 from gkdsl.source.diagnostics import GkError, SourceCache
 
 
@@ -177,6 +176,8 @@ def _with_rewards(unit: object, texts: list[str]) -> object:
 
     assert isinstance(unit, Unit) and unit.spec is not None
     known = {p.name for p in unit.spec.predicates}
+    from gkdsl.language.resolve import MAX_NUMBER  # here: every command pays a top import
+
     rewards = []
     for text in texts:
         span = argv_span(text)

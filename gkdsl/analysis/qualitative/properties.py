@@ -129,8 +129,11 @@ class _Tree:
 
 
 def _adjacency(graph: ReachabilityGraph) -> csr_matrix:
-    """The edges as a CSR matrix of float64 weights with int32 indices: what scipy's
-    graph routines work on, so that they do not convert a copy of their own."""
+    """The edges as a CSR matrix with int32 indices, what scipy's graph routines work
+    on, so that they convert no copy of their own. The column indices are graph.dst
+    itself when it is int32 and listed by source (build_graph's), and the weights are
+    one float64 1.0 seen through a zero stride: breadth-first search and the strong
+    components read the structure only, so neither costs 12 bytes an edge."""
     n = graph.states
     index = np.int32 if max(n, graph.edges) < 2**31 else np.int64
     indptr = np.zeros(n + 1, dtype=index)
@@ -140,11 +143,22 @@ def _adjacency(graph: ReachabilityGraph) -> csr_matrix:
         order = np.argsort(graph.src, kind="stable")
         indices = graph.dst[order].astype(index)
     else:
-        indices = graph.dst.astype(index)
-    return csr_matrix((np.ones(graph.edges), indices, indptr), shape=(n, n))
+        indices = np.asarray(graph.dst, dtype=index)
+    ones = np.broadcast_to(np.float64(1.0), (graph.edges,))
+    return csr_matrix((ones, indices, indptr), shape=(n, n))
 
 
-def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -> _Components:
+def _merged(adjacency: csr_matrix) -> csr_matrix:
+    """A copy without parallel edges, with real weights: scipy's strong components loop
+    for ever on repeated column indices, and merging them writes the indices and
+    weights in place (which may be graph.dst's and a read-only view)."""
+    merged = csr_matrix((np.ones(adjacency.indices.size), adjacency.indices.copy(),
+                         adjacency.indptr.copy()), shape=adjacency.shape)
+    merged.sum_duplicates()
+    return merged
+
+
+def _components(graph: ReachabilityGraph) -> _Components:
     """Strongly connected components and which of them are bottom ones.
 
     Two common shapes are told in linear time without the general algorithm, which
@@ -152,22 +166,19 @@ def _components(graph: ReachabilityGraph, adjacency: csr_matrix | None = None) -
     (then there is no cycle but self-loops, every state a component of its own), and
     every state reaches the initial one back (then the graph is one component).
     Otherwise scipy's strongly connected components, linear too."""
-    if adjacency is None:
-        adjacency = _adjacency(graph)
     n, src, dst = graph.states, graph.src, graph.dst
     if n == 0:
         return _Components(np.zeros(0, dtype=np.int32), 0, np.zeros(0, dtype=bool))
     if not bool((dst < src).any()):
         labels = np.arange(n, dtype=np.int32)
-        bottom = np.ones(n, dtype=bool)
-        bottom[src[src != dst]] = False
+        # a state is a bottom component iff each of its edges is a self-loop
+        bottom = np.bincount(src, minlength=n) == np.bincount(src[src == dst], minlength=n)
         return _Components(labels, n, bottom)
+    adjacency = _adjacency(graph)  # built only now: the acyclic case does without it
     if _everyone_reached(adjacency) and _everyone_reached(_reversed(adjacency)):
         return _Components(np.zeros(n, dtype=np.int32), 1, np.ones(1, dtype=bool))
-    # scipy's strong components loop for ever on parallel edges (a CSR with repeated
-    # column indices, which the COO constructor used to merge): merge them first.
-    adjacency.sum_duplicates()
-    count, labels = connected_components(adjacency, directed=True, connection="strong")
+    count, labels = connected_components(_merged(adjacency), directed=True,
+                                         connection="strong")
     source_label = labels[src]
     leaving = source_label != labels[dst]
     bottom = np.ones(count, dtype=bool)
@@ -226,12 +237,8 @@ class Analysis:
         return _tree(self.graph)
 
     @cached_property
-    def adjacency(self) -> csr_matrix:
-        return _adjacency(self.graph)
-
-    @cached_property
     def components(self) -> _Components:
-        return _components(self.graph, self.adjacency)
+        return _components(self.graph)
 
     @cached_property
     def out_degree(self) -> np.ndarray:

@@ -18,7 +18,7 @@ import numpy as np
 
 from gkdsl.analysis.graph import ReachabilityGraph, Semantics
 from gkdsl.analysis.statespace.bounds import place_bounds, repeated_firings
-from gkdsl.analysis.statespace.index import EMPTY, Index, bits_for, hash_rows
+from gkdsl.analysis.statespace.index import EMPTY, Index, bits_for, group_rows, hash_rows
 from gkdsl.analysis.statespace.kernel import build_kernel, enabled_in, enabling_tests, fired_pairs
 from gkdsl.analysis.statespace.packing import (
     MAX_WIDTH,
@@ -45,12 +45,14 @@ _UNPACK_ROWS = 1 << 14  # rows unpacked at a time: keeps the temporaries in cach
 
 
 class _Grower:
-    """A 1-D or 2-D array whose first axis doubles as rows are appended."""
+    """A 1-D or 2-D array whose first axis doubles as rows are appended.
 
-    def __init__(self, dtype: type, width: int | None = None, fill: int = 0) -> None:
+    Rows past those written are garbage: every reader stops at the explorer's count,
+    and not filling them spares touching (page-faulting) memory nobody reads."""
+
+    def __init__(self, dtype: type, width: int | None = None) -> None:
         shape = (1024,) if width is None else (1024, width)
-        self.data: np.ndarray = np.full(shape, fill, dtype=dtype)
-        self.fill = fill
+        self.data: np.ndarray = np.empty(shape, dtype=dtype)
 
     def reserve(self, rows: int) -> None:
         if rows <= self.data.shape[0]:
@@ -58,7 +60,7 @@ class _Grower:
         size = self.data.shape[0]
         while size < rows:
             size *= 2
-        bigger = np.full((size, *self.data.shape[1:]), self.fill, dtype=self.data.dtype)
+        bigger = np.empty((size, *self.data.shape[1:]), dtype=self.data.dtype)
         bigger[: self.data.shape[0]] = self.data
         self.data = bigger
 
@@ -77,8 +79,8 @@ class Explorer:
         self.timing = timing_of(net.transitions)
         self.bounds = place_bounds(net)
         self.index_type: type[np.signedinteger] = np.int32 if max_states < 2**31 else np.int64
-        self.parent = _Grower(self.index_type, fill=EMPTY)
-        self.parent_t = _Grower(np.int32, fill=EMPTY)
+        self.parent = _Grower(self.index_type)
+        self.parent_t = _Grower(np.int32)
         self.outdeg = _Grower(np.int32)
         self.vanishing = _Grower(np.bool_)
         self.dst: list[np.ndarray] = []
@@ -175,22 +177,62 @@ class Explorer:
         s_loc, t = fired_pairs(enabled)
         src = s_loc + lo if hi < 2**31 else s_loc.astype(np.int64) + lo
         words = np.take(self.store.data, src, axis=0)
-        if k.overflow is not None and k.overflow.any(words, t):
+        if (k.overflow is not None and not k.overflow.none_near(k.layout, chunk)
+                and k.overflow.any(words, t)):
             self._widen(words, t)
             return lo  # expand the same chunk again in the wider layout
         self.outdeg.data[lo:hi] = np.count_nonzero(enabled, axis=1)
         words -= np.take(k.pre_words, t, axis=0)
         words += np.take(k.post_words, t, axis=0)
         hashes = hash_rows(words)
-        dst = self.index.lookup(words, hashes, self.store.data)
-        fresh = np.flatnonzero(dst == EMPTY)
-        if fresh.size:
-            self._admit(fresh, words, hashes, dst, src, t)
+        grouped = group_rows(words, hashes)
+        if grouped is None:  # a truncated-hash collision in the batch: probe every row
+            dst = self.index.lookup(words, hashes, self.store.data)
+            fresh = np.flatnonzero(dst == EMPTY)
+            if fresh.size:
+                self._admit(fresh, words, hashes, dst, src, t)
+        else:
+            leaders, group = grouped
+            known = self._settle_groups(leaders, words, hashes, src, t)
+            dst = np.take(known, group)
         self.dst.append(dst)
         self.fired.append(t.astype(self.fired_type))
         self.edges += dst.size
         self._report()
         return hi
+
+    def _settle_groups(
+        self,
+        leaders: np.ndarray,
+        words: np.ndarray,
+        hashes: np.ndarray,
+        src: np.ndarray,
+        t: np.ndarray,
+    ) -> np.ndarray:
+        """The state number of each group's row, ``leaders`` (the first row of each group
+        of equal ``words``): looked up, or numbered in order of first appearance."""
+        known = self.index.lookup(np.take(words, leaders, axis=0), hashes[leaders],
+                                  self.store.data)
+        fresh = np.flatnonzero(known == EMPTY)
+        if not fresh.size:
+            return known
+        fresh = fresh[np.argsort(np.take(leaders, fresh))]  # in order of first appearance
+        first = np.take(leaders, fresh)
+        found = self.n + fresh.size
+        if found > self.max_states:
+            raise _limit(self.max_states, found, self.expanded)
+        ids = np.arange(self.n, found, dtype=self.index_type)
+        known[fresh] = ids
+        start = self.n
+        new_words = np.take(words, first, axis=0)
+        self._append(new_words, np.take(src, first), np.take(t, first))
+        if 4 * self.n > self.index.slots.size:  # at most a quarter full: short probes
+            self._reindex(bits_for(self.n))
+        else:
+            self.index.insert(ids, np.take(hashes, first))
+        if self.monotone:
+            self._check_pumping(start, new_words)
+        return known
 
     def _admit(
         self,
@@ -276,8 +318,10 @@ class Explorer:
         self.footprint = sum(g.data.nbytes for g in held) + self.index.slots.nbytes
         markings = self._markings()
         self.store = _Grower(np.uint64, 1)  # let the packed store go before edges are joined
-        src = np.repeat(np.arange(n, dtype=np.int64), self.outdeg.data[:n])
-        dst = _join(self.dst, self.edges, np.int64)
+        # State numbers in 32 bits whenever they fit: 12 bytes an edge instead of 20.
+        index = np.int32 if n < 2**31 else np.int64
+        src = np.repeat(np.arange(n, dtype=index), self.outdeg.data[:n])
+        dst = _join(self.dst, self.edges, index)
         fired = _join(self.fired, self.edges, np.int32)
         return ReachabilityGraph(
             net=self.net,

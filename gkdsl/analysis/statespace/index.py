@@ -50,6 +50,37 @@ def _matches(store: np.ndarray, held: np.ndarray, rows: np.ndarray) -> np.ndarra
     return _rows_equal(np.take(store, held, axis=0), rows)
 
 
+def group_rows(words: np.ndarray, hashes: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Equal rows of a batch found by one sort, before any probe of the table.
+
+    Returns ``leaders``, the first row of each group of equal rows (ordered by hash),
+    and ``group``, each row's group. A batch of successors repeats each marking a few
+    times, so the table then sees each distinct row once. The sort key is the hash
+    with its low bits replaced by the row number: sorting plain integers is several
+    times faster than an argsort, and each group comes out led by its first row. Every
+    row is checked against its leader; None when two different rows share the
+    truncated hash (rare), and the caller takes the exact probing path instead.
+    """
+    rows = hashes.size
+    if rows == 0:
+        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp)
+    bits = max(1, (rows - 1).bit_length())
+    low = np.uint64((1 << bits) - 1)
+    keys = (hashes & ~low) | np.arange(rows, dtype=np.uint64)
+    keys.sort()
+    at = (keys & low).astype(np.intp)
+    top = keys >> np.uint64(bits)
+    first = np.empty(rows, dtype=bool)
+    first[0] = True
+    np.not_equal(top[1:], top[:-1], out=first[1:])
+    group = np.empty(rows, dtype=np.intp)
+    group[at] = np.cumsum(first) - 1
+    leaders = at[first]
+    if not bool(_matches(words, np.take(leaders, group), words).all()):
+        return None
+    return leaders, group
+
+
 class Index:
     """Open-addressing hash set of state numbers: a quarter full, half while claiming."""
 

@@ -170,6 +170,17 @@ class _Overflow:
     word: np.ndarray  # (K, T) intp
     mask: np.ndarray  # (K, T) uint64
     thr: np.ndarray  # (K, T) uint64
+    # (words,) packed: per lane, the most tokens from which no firing overflows it;
+    # None when some lane overflows from any count (a weight above its lane's range)
+    quiet: np.ndarray | None
+
+    def none_near(self, layout: Layout, states: np.ndarray) -> bool:
+        """Whether no lane of any of ``states`` is close enough to full to overflow: one
+        lane-wise comparison a state, where :meth:`any` tests every fired pair."""
+        if self.quiet is None:
+            return False
+        limit = np.broadcast_to(self.quiet, states.shape)
+        return bool(layout.covers(limit, states).all())
 
     def any(self, source: np.ndarray, t: np.ndarray) -> bool:
         """Whether firing ``t[i]`` from packed row ``source[i]`` overflows for some i."""
@@ -217,7 +228,17 @@ def _overflow(
     word[slot, trans] = layout.word[cols]
     mask[slot, trans] = lane[rest]
     shifted[slot, trans] = thr.astype(np.uint64) << layout.shift[cols]
-    return _Overflow(tuple(nonzero), word, mask, shifted)
+    return _Overflow(tuple(nonzero), word, mask, shifted, _quiet(layout, risky, incidence))
+
+
+def _quiet(layout: Layout, risky: np.ndarray, incidence: np.ndarray) -> np.ndarray | None:
+    """Packed per-lane counts below which no risky firing overflows (see _Overflow)."""
+    rise = np.where(risky, incidence, 0).max(axis=0, initial=0)
+    limit = layout.lane_max - rise
+    if bool((limit < 0).any()):
+        return None
+    result: np.ndarray = layout.pack(limit[None, :])[0]
+    return result
 
 
 @dataclass(frozen=True)

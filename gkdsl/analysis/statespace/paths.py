@@ -42,7 +42,7 @@ def _bfs_path(graph: ReachabilityGraph, state: int) -> list[int]:
     if state != 0 and pred[state] < 0:
         return []
     # The lowest-numbered transition on each tree edge, as build_graph would choose.
-    key = graph.src * n + graph.dst
+    key = graph.src.astype(np.int64) * n + graph.dst
     order = np.lexsort((graph.transition, key))
     keys = key[order]
     steps: list[int] = []
