@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -81,22 +82,48 @@ def _flag_properties(args: argparse.Namespace, net: Net) -> tuple[NetProperty, .
     return tuple(props)
 
 
+FAR_ABOVE = 10_000  # a bound this many times --max-states or more gets GK506: the bounds
+# are loose by orders of magnitude on compiled specs (predicate pairs multiply), so a
+# smaller factor would warn on nets that fit easily
+
+
 class _Progress:
     """States, edges and states/s on a terminal; silent when stderr is not one."""
 
     def __init__(self) -> None:
         self.started = time.perf_counter()
         self.shown = False
+        self.of = ""  # what the P-invariant bounds say, once known
 
     def __call__(self, states: int, edges: int) -> None:
         rate = states / max(time.perf_counter() - self.started, 1e-9)
-        print(f"\rexploring: {states:,} states, {edges:,} edges, {rate:,.0f} states/s ",
-              end="", file=sys.stderr, flush=True)
+        print(f"\rexploring: {states:,} states{self.of}, {edges:,} edges, {rate:,.0f} "
+              "states/s ", end="", file=sys.stderr, flush=True)
         self.shown = True
 
     def done(self) -> None:
         if self.shown:
             print("\r\033[K", end="", file=sys.stderr, flush=True)
+
+
+def _estimate_heard(progress: _Progress | None, max_states: int, file: str,
+                    sources: SourceCache) -> Callable[[int | None], None]:
+    """What check says of the bound before exploring: on the progress line whether the
+    run fits --max-states, and GK506 once when the bound is far above it."""
+    from gkdsl.analysis.qualitative.check import big_number
+    from gkdsl.source.diagnostics import Diagnostic, render
+
+    def heard(bound: int | None) -> None:
+        if progress is not None and bound is not None:
+            fits = "fits" if bound <= max_states else "may exceed"
+            progress.of = f" (at most {big_number(bound)}: {fits} --max-states)"
+        if bound is not None and bound >= FAR_ABOVE * max_states:
+            message = (f"{file}: the P-invariant bounds allow up to {big_number(bound)} "
+                       f"markings, far above --max-states ({max_states:,}): the exploration "
+                       "may stop at the limit")
+            print(render(Diagnostic("GK506", message), sources), file=sys.stderr)
+
+    return heard
 
 
 def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
@@ -115,9 +142,11 @@ def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
     target = replace(target, properties=target.properties + _flag_properties(args, net),
                      terminals=target.terminals + terminals)
     progress = _Progress() if sys.stderr.isatty() else None
+    heard = _estimate_heard(progress, args.max_states, str(target_path), sources)
     reuse_freed_memory()
     try:
-        return checking.run_check(target, Semantics(args.semantics), args.max_states, progress)
+        return checking.run_check(target, Semantics(args.semantics), args.max_states, progress,
+                                  heard)
     finally:
         if progress is not None:
             progress.done()

@@ -45,6 +45,7 @@ from gkdsl.analysis.qualitative.properties import (
     reversibility,
     stable_places,
 )
+from gkdsl.analysis.statespace.bounds import ProvedBounds, marking_bound, place_bounds
 from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.language import ir
 from gkdsl.net.build import predicate_id, predicate_label
@@ -95,6 +96,9 @@ class CheckReport:
     # GSPN only: groups of vanishing markings that immediate transitions never leave,
     # each as (a marking of it, a shortest trace to it, the transitions that loop)
     timeless_traps: tuple[tuple[str, tuple[int, ...], tuple[str, ...]], ...] = ()
+    # at most this many markings by the P-invariant bounds, known before exploring;
+    # None when some place has no proven bound
+    marking_bound: int | None = None
 
     @property
     def ok(self) -> bool:
@@ -172,14 +176,29 @@ def target_from_net(net: Net, file: str) -> CheckTarget:
 
 # -- running --------------------------------------------------------------------
 ProgressFn = Callable[[int, int], None]
+EstimateFn = Callable[[int | None], None]
+
+
+def estimate_markings(net: Net, semiflows: Semiflows) -> tuple[int | None, ProvedBounds]:
+    """At most how many markings the net has by its P-invariant bounds (None if some
+    place is unbounded by them), before exploring; and the place bounds it used."""
+    proved = ProvedBounds(place_bounds(net))
+    flows = [(f.vector, f.constant or 0) for f in semiflows.flows]
+    return marking_bound(net, proved.per_place, flows), proved
 
 
 def run_check(target: CheckTarget, semantics: Semantics = Semantics.GSPN,
-              max_states: int = 10_000_000, progress: ProgressFn | None = None) -> CheckReport:
-    """Raises GkError GK503 at the state limit and GK505 for an unbounded net."""
+              max_states: int = 10_000_000, progress: ProgressFn | None = None,
+              on_estimate: EstimateFn | None = None) -> CheckReport:
+    """Raises GkError GK503 at the state limit and GK505 for an unbounded net.
+    ``on_estimate`` hears the bound on the markings before exploring starts."""
     started = time.perf_counter()
     net = target.net
-    graph = build_graph(net, semantics, max_states, progress)
+    p_flows = p_semiflows(net)
+    estimate, proved = estimate_markings(net, p_flows)
+    if on_estimate is not None:
+        on_estimate(estimate)
+    graph = build_graph(net, semantics, max_states, progress, proved)
     analysis = Analysis(graph)  # the tree and the components, computed once for all checks
     dead = dead_markings(analysis, target.terminals, limit=REPORTED_DEAD_MARKINGS)
     live = liveness(analysis)
@@ -194,10 +213,10 @@ def run_check(target: CheckTarget, semantics: Semantics = Semantics.GSPN,
         tangible=graph.states - vanishing, vanishing=vanishing, bounds=bounds(graph),
         dead=dead, liveness=live, reversible=rev.reversible,
         home_states=None if rev.home_states is None else int(rev.home_states.size),
-        stable=stable_places(graph), p_invariants=p_semiflows(net),
+        stable=stable_places(graph), p_invariants=p_flows,
         t_invariants=t_semiflows(net), claims=claims, results=results,
         dead_marking_text=shown, seconds=time.perf_counter() - started,
-        timeless_traps=traps,
+        timeless_traps=traps, marking_bound=estimate,
     )
 
 
@@ -342,6 +361,24 @@ def _marking_of(report: CheckReport, state: int) -> str:
     return describe_marking(net, marking.tolist())
 
 
+def bound_words(bound: int | None) -> str:
+    """The estimate as the reports say it."""
+    if bound is None:
+        return "no bound on the markings from the P-invariants (some place is unbounded by them)"
+    return f"at most {big_number(bound)} markings by the P-invariant bounds"
+
+
+def big_number(n: int) -> str:
+    """Digits with separators up to 10**15, then a power of ten (bounds can be huge)."""
+    if n < 10**15:
+        return f"{n:,}"
+    exponent = len(str(n)) - 1
+    head = -(-n // 10 ** (exponent - 2))  # three digits, rounded up: still an upper bound
+    if head == 1000:
+        head, exponent = 100, exponent + 1
+    return f"{head / 100:.2f}e{exponent}"
+
+
 def _yes(flag: bool) -> str:
     return "yes" if flag else "no"
 
@@ -354,6 +391,7 @@ def render_text(report: CheckReport) -> str:
         f"{len(net.transitions)} transitions, {len(net.arcs)} arcs",
         f"reachability graph ({report.semantics.value} semantics): {report.states:,} markings "
         f"({report.tangible:,} tangible, {report.vanishing:,} vanishing), {report.edges:,} edges",
+        f"before exploring: {bound_words(report.marking_bound)}",
         f"bounded: yes, at most {b.max_in_place} token(s) in a place and "
         f"{b.max_per_marking} in a marking",
         f"safe (at most one token per place): {_yes(b.safe)}",
@@ -386,7 +424,8 @@ def to_json(report: CheckReport) -> dict[str, Any]:
     return {
         "target": report.target.file, "net": net.name, "semantics": report.semantics.value,
         "states": report.states, "edges": report.edges, "tangible": report.tangible,
-        "vanishing": report.vanishing, "bounded": True, "safe": b.safe,
+        "vanishing": report.vanishing, "marking_bound": report.marking_bound,
+        "bounded": True, "safe": b.safe,
         "max_tokens_in_place": b.max_in_place, "max_tokens_per_marking": b.max_per_marking,
         "place_bounds": {p.id: n for p, n in zip(net.places, b.per_place, strict=True)},
         "deadlock": report.dead.deadlock_count > 0,

@@ -8,12 +8,21 @@ lane past that bound, and without one it looks for a pumping sequence instead.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
 
 from gkdsl.analysis.statespace.packing import TOKEN_CEILING
 from gkdsl.net.model import Net
+
+
+@dataclass(frozen=True, eq=False)
+class ProvedBounds:
+    """place_bounds' answer, computed once for both the explorer and marking_bound."""
+
+    per_place: np.ndarray | None  # None: no positive sub-invariant was found
 
 
 def place_bounds(net: Net) -> np.ndarray | None:
@@ -94,3 +103,95 @@ def repeated_firings(net: Net, plain: bool) -> tuple[int, str] | None:
             if best is None or k + 1 > best[0]:
                 best = (k + 1, t.label)
     return best
+
+
+_COUNT_WORK = 200_000  # big-integer additions one support's exact count may take
+
+
+def marking_bound(
+    net: Net, bounds: np.ndarray | None, flows: Sequence[tuple[Sequence[int], int]]
+) -> int | None:
+    """An upper bound on the reachable markings, known before exploring; None if unproved.
+
+    ``flows`` are P-semiflows (y, y.M0): every reachable marking keeps y.M = y.M0. A
+    place's count is at most its proven bound (``bounds``, from place_bounds), at most
+    y.M0 // y_p for each semiflow y through it, and at most its capacity (or its initial
+    count, if above). Places are split into blocks: the supports of some pairwise
+    disjoint semiflows, and one block per remaining place. A marking is its counts on
+    each block, so the product over blocks of the counts each can take is a bound: on a
+    semiflow's support, the vectors with y.v = y.M0 within the place bounds (counted
+    exactly, C(k + |S| - 1, |S| - 1) for unit weights and no tighter place bound), on a
+    lone place, its bound + 1. Semiflows are picked greedily, the largest saving first.
+    """
+    places = len(net.places)
+    cap = _place_caps(net, bounds, flows)
+    if cap is None:
+        return None
+    lone = [c + 1 for c in cap]
+    picks: list[tuple[float, list[int], int]] = []
+    for y, k in flows:
+        support = [p for p in range(places) if y[p]]
+        count = _solutions([y[p] for p in support], [cap[p] for p in support], k)
+        if count is None or not support:
+            continue
+        saving = sum(math.log(lone[p]) for p in support) - math.log(max(count, 1))
+        if saving > 0:
+            picks.append((-saving, support, count))
+    picks.sort(key=lambda pick: (pick[0], pick[1]))
+    taken = [False] * places
+    total = 1
+    for _, support, count in picks:
+        if not any(taken[p] for p in support):
+            for p in support:
+                taken[p] = True
+            total *= count
+    for p in range(places):
+        if not taken[p]:
+            total *= lone[p]
+    return total
+
+
+def _place_caps(
+    net: Net, bounds: np.ndarray | None, flows: Sequence[tuple[Sequence[int], int]]
+) -> list[int] | None:
+    """The most tokens each place can hold by the bounds, the semiflows, the capacities."""
+    unknown = -1
+    cap = [unknown] * len(net.places) if bounds is None else [int(b) for b in bounds.tolist()]
+
+    def tighten(p: int, most: int) -> None:
+        cap[p] = most if cap[p] == unknown else min(cap[p], most)
+
+    for y, k in flows:
+        for p, w in enumerate(y):
+            if w:
+                tighten(p, k // w)
+    for p, place in enumerate(net.places):
+        if place.capacity > 0:
+            tighten(p, max(place.capacity, place.initial))
+    return None if unknown in cap else cap
+
+
+def _solutions(weights: list[int], caps: list[int], total: int) -> int | None:
+    """How many v with 0 <= v_i <= caps[i] have sum(weights[i] * v_i) == total.
+
+    Unit weights with no cap below the total: stars and bars. Otherwise a count by
+    dynamic programming over the partial sums, or None when that would be too long."""
+    if all(w == 1 for w in weights) and all(c >= total for c in caps):
+        return math.comb(total + len(weights) - 1, len(weights) - 1) if weights else int(
+            total == 0)
+    if (total + 1) * len(weights) > _COUNT_WORK:
+        return None
+    ways = [1] + [0] * total
+    for w, c in zip(weights, caps, strict=True):
+        # add v copies of w for v = 0..c: a sliding sum over each residue class of w
+        new = [0] * (total + 1)
+        for r in range(min(w, total + 1)):
+            window = 0
+            chain = list(range(r, total + 1, w))
+            for i, j in enumerate(chain):
+                window += ways[j]
+                if i > c:
+                    window -= ways[chain[i - c - 1]]
+                new[j] = window
+        ways = new
+    return ways[total]

@@ -17,7 +17,7 @@ from collections.abc import Callable
 import numpy as np
 
 from gkdsl.analysis.graph import ReachabilityGraph, Semantics
-from gkdsl.analysis.statespace.bounds import place_bounds, repeated_firings
+from gkdsl.analysis.statespace.bounds import ProvedBounds, place_bounds, repeated_firings
 from gkdsl.analysis.statespace.index import EMPTY, Index, bits_for, group_rows, hash_rows
 from gkdsl.analysis.statespace.kernel import build_kernel, enabled_in, enabling_tests, fired_pairs
 from gkdsl.analysis.statespace.packing import (
@@ -67,7 +67,12 @@ class _Grower:
 
 class Explorer:
     def __init__(
-        self, net: Net, semantics: Semantics, max_states: int, progress: ProgressFn | None
+        self,
+        net: Net,
+        semantics: Semantics,
+        max_states: int,
+        progress: ProgressFn | None,
+        proved: ProvedBounds | None = None,
     ) -> None:
         self.net = net
         self.semantics = semantics
@@ -77,7 +82,7 @@ class Explorer:
         self.transitions = len(net.transitions)
         self.tests = enabling_tests(net)
         self.timing = timing_of(net.transitions)
-        self.bounds = place_bounds(net)
+        self.bounds = place_bounds(net) if proved is None else proved.per_place
         self.index_type: type[np.signedinteger] = np.int32 if max_states < 2**31 else np.int64
         self.parent = _Grower(self.index_type)
         self.parent_t = _Grower(np.int32)
@@ -372,6 +377,7 @@ def build_graph(
     semantics: Semantics = Semantics.PT,
     max_states: int = 10_000_000,
     progress: ProgressFn | None = None,
+    proved: ProvedBounds | None = None,
 ) -> ReachabilityGraph:
     """Explore every reachable marking of ``net`` breadth-first.
 
@@ -380,12 +386,13 @@ def build_graph(
     (state, fired transition), ordered by source then transition; a dead marking
     has none. ``progress(states, edges)`` is called a few times a second at most.
     Raises GK503 past ``max_states`` states and GK505 when the net is shown unbounded.
+    ``proved``: the net's place bounds when the caller already has them.
     """
     if max_states < 1:
         raise _limit(max_states, 1, 0)
     _validate(net)
     _too_many_at_once(net, semantics, max_states)
-    return Explorer(net, semantics, max_states, progress).run()
+    return Explorer(net, semantics, max_states, progress, proved).run()
 
 
 def _too_many_at_once(net: Net, semantics: Semantics, max_states: int) -> None:
