@@ -18,7 +18,14 @@ import numpy as np
 
 from gkdsl.analysis.graph import ReachabilityGraph, Semantics
 from gkdsl.analysis.statespace.bounds import ProvedBounds, place_bounds, repeated_firings
-from gkdsl.analysis.statespace.index import EMPTY, Index, bits_for, group_rows, hash_rows
+from gkdsl.analysis.statespace.index import (
+    EMPTY,
+    Index,
+    bits_for,
+    group_rows,
+    hash_rows,
+    rebuilt,
+)
 from gkdsl.analysis.statespace.kernel import build_kernel, enabled_in, enabling_tests, fired_pairs
 from gkdsl.analysis.statespace.packing import (
     MAX_WIDTH,
@@ -148,10 +155,13 @@ class Explorer:
         self._reindex(bits_for(self.n))
 
     def _reindex(self, bits: int) -> None:
-        self.index = Index(bits, self.index_type)
-        for lo in range(0, self.n, _UNPACK_ROWS):  # bounded temporaries while rehashing
-            hi = min(self.n, lo + _UNPACK_ROWS)
-            self.index.insert(np.arange(lo, hi), hash_rows(self.store.data[lo:hi]))
+        if bits > 32:  # beyond the (slot, state) keys of rebuilt: in batches as they come
+            self.index = Index(bits, self.index_type)
+            for lo in range(0, self.n, _UNPACK_ROWS):
+                hi = min(self.n, lo + _UNPACK_ROWS)
+                self.index.insert(np.arange(lo, hi), hash_rows(self.store.data[lo:hi]))
+            return
+        self.index = rebuilt(bits, self.index_type, self.store.data, self.n, _UNPACK_ROWS)
 
     def _append(self, words: np.ndarray, parents: np.ndarray, via: np.ndarray) -> None:
         lo, hi = self.n, self.n + words.shape[0]
@@ -233,8 +243,9 @@ class Explorer:
         self._append(new_words, np.take(src, first), np.take(t, first))
         if 4 * self.n > self.index.slots.size:  # at most a quarter full: short probes
             self._reindex(bits_for(self.n))
-        else:
-            self.index.insert(ids, np.take(hashes, first))
+        else:  # in order of hash, as the groups come: sequential slots
+            by_hash = np.sort(fresh)
+            self.index.insert(known[by_hash], np.take(hashes, np.take(leaders, by_hash)))
         if self.monotone:
             self._check_pumping(start, new_words)
         return known

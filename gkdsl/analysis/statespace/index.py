@@ -12,8 +12,8 @@ import numpy as np
 
 EMPTY = -1
 
-# splitmix64 constants: the multiply mixes upwards, the shifts fold high bits back down,
-# so that the low bits used as the table index depend on every lane.
+# splitmix64 constants: the multiplies mix upwards, the shifts fold high bits back down,
+# so that every bit, and the top ones used as the table index, depend on every lane.
 _MIX1 = np.uint64(0xBF58476D1CE4E5B9)
 _MIX2 = np.uint64(0x94D049BB133111EB)
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
@@ -89,6 +89,13 @@ class Index:
         self.index_type = index_type
         self.slots = np.full(1 << bits, EMPTY, dtype=index_type)
 
+    def slot_of(self, hashes: np.ndarray) -> np.ndarray:
+        """A row's home slot: the top bits of its hash. Rows sorted by hash (as
+        group_rows leaves them) then probe the table in address order, which keeps the
+        memory traffic sequential instead of a cache miss a row."""
+        home: np.ndarray = (hashes >> np.uint64(64 - self.bits)).view(np.int64)
+        return home
+
     @property
     def mask(self) -> np.uint64:
         return np.uint64((1 << self.bits) - 1)
@@ -96,7 +103,7 @@ class Index:
     def lookup(self, words: np.ndarray, hashes: np.ndarray, store: np.ndarray) -> np.ndarray:
         """The state number of each row, or -1 where the row is not stored."""
         mask = int(self.mask)
-        pos = hashes.view(np.int64) & mask
+        pos = self.slot_of(hashes)
         # First probe for every row at once, without bookkeeping: most rows end here.
         held = np.take(self.slots, pos)
         taken = held != EMPTY
@@ -116,8 +123,12 @@ class Index:
         return found
 
     def insert(self, ids: np.ndarray, hashes: np.ndarray) -> None:
-        """Add state numbers whose rows are known to be absent and pairwise distinct."""
-        pos = hashes.view(np.int64) & int(self.mask)
+        """Add state numbers whose rows are known to be absent and pairwise distinct
+        (fastest in order of hash: see slot_of)."""
+        self.insert_at(ids, self.slot_of(hashes))
+
+    def insert_at(self, ids: np.ndarray, pos: np.ndarray) -> None:
+        """insert, given each row's home slot."""
         ids = ids.astype(self.index_type)
         mask = int(self.mask)
         while ids.size:
@@ -138,7 +149,7 @@ class Index:
         """
         mask = int(self.mask)
         mark = -2 - np.arange(rows.shape[0], dtype=self.index_type)
-        where = hashes.view(np.int64) & mask
+        where = self.slot_of(hashes)
         rep = self._claim_round(rows, rows, mark, where)
         who = np.flatnonzero(rep < 0)
         pos = (where[who] + 1) & mask
@@ -166,6 +177,25 @@ class Index:
     def settle(self, where: np.ndarray, ids: np.ndarray) -> None:
         """Replace provisional entries by the state numbers finally given to them."""
         self.slots[where] = ids
+
+
+def rebuilt(bits: int, index_type: type[np.signedinteger], store: np.ndarray, rows: int,
+            batch: int) -> Index:
+    """A table of ``1 << bits`` slots holding states 0..rows-1 of ``store``, filled in
+    order of home slot (a sort of (slot, state) keys): sequential writes, not a cache
+    miss a state."""
+    index = Index(bits, index_type)
+    keys = np.empty(rows, dtype=np.uint64)
+    shift = np.uint64(64 - bits)
+    for lo in range(0, rows, batch):  # bounded temporaries while hashing
+        hi = min(rows, lo + batch)
+        keys[lo:hi] = (hash_rows(store[lo:hi]) >> shift) << np.uint64(32)
+        keys[lo:hi] |= np.arange(lo, hi, dtype=np.uint64)
+    keys.sort()
+    for lo in range(0, rows, batch):
+        part = keys[lo : lo + batch]
+        index.insert_at(part & np.uint64(0xFFFFFFFF), (part >> np.uint64(32)).view(np.int64))
+    return index
 
 
 def bits_for(states: int) -> int:
