@@ -31,7 +31,7 @@ class ReachabilityGraph:
     # below 2**31), int64 beyond; multiply them only after widening (src * n overflows)
     src: np.ndarray
     dst: np.ndarray
-    transition: np.ndarray  # (edges,) int32 index into net.transitions
+    transition: np.ndarray  # (edges,) index into net.transitions: int16 or int32 (build_graph)
     vanishing: np.ndarray  # (states,) bool: an immediate transition is enabled (GSPN)
     # The BFS tree of statespace.explorer.build_graph (None for graphs built elsewhere):
     # parent state and the transition fired from it, -1 for state 0. Following it back

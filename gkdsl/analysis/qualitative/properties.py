@@ -158,7 +158,18 @@ def _merged(adjacency: csr_matrix) -> csr_matrix:
     return merged
 
 
-def _components(graph: ReachabilityGraph) -> _Components:
+def _out_degree(graph: ReachabilityGraph) -> np.ndarray:
+    """Edges leaving each state. build_graph lists edges by source: then a search of the
+    sorted sources, which reads them once, where a count converts them all to intp."""
+    src, n = graph.src, graph.states
+    if src.size and bool(np.all(src[1:] >= src[:-1])):
+        ends = np.searchsorted(src, np.arange(n + 1, dtype=src.dtype))
+        degree: np.ndarray = np.diff(ends)
+        return degree
+    return np.bincount(src, minlength=n)
+
+
+def _components(graph: ReachabilityGraph, out_degree: np.ndarray | None = None) -> _Components:
     """Strongly connected components and which of them are bottom ones.
 
     Two common shapes are told in linear time without the general algorithm, which
@@ -172,7 +183,8 @@ def _components(graph: ReachabilityGraph) -> _Components:
     if not bool((dst < src).any()):
         labels = np.arange(n, dtype=np.int32)
         # a state is a bottom component iff each of its edges is a self-loop
-        bottom = np.bincount(src, minlength=n) == np.bincount(src[src == dst], minlength=n)
+        degree = _out_degree(graph) if out_degree is None else out_degree
+        bottom = degree == np.bincount(src[src == dst], minlength=n)
         return _Components(labels, n, bottom)
     adjacency = _adjacency(graph)  # built only now: the acyclic case does without it
     if _everyone_reached(adjacency) and _everyone_reached(_reversed(adjacency)):
@@ -238,11 +250,11 @@ class Analysis:
 
     @cached_property
     def components(self) -> _Components:
-        return _components(self.graph)
+        return _components(self.graph, self.out_degree)
 
     @cached_property
     def out_degree(self) -> np.ndarray:
-        return np.bincount(self.graph.src, minlength=self.graph.states)
+        return _out_degree(self.graph)
 
 
 _Analysis = Analysis
@@ -374,6 +386,8 @@ def _live_mask(analysis: _Analysis) -> np.ndarray:
         return np.zeros(transitions, dtype=bool)
     if components.count == 1:  # one component, a bottom one: every edge is inside it
         return np.asarray(np.bincount(graph.transition, minlength=transitions) > 0)
+    if bool((analysis.out_degree == 0).any()):  # a dead state: a bottom one with no edge
+        return np.zeros(transitions, dtype=bool)
     inside = components.bottom[components.labels[graph.src]]
     rank = np.full(components.count, -1, dtype=np.int64)  # bottom components as 0..b-1
     rank[bottom_ids] = np.arange(bottom_ids.size)

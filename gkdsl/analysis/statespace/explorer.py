@@ -197,8 +197,7 @@ class Explorer:
             self._widen(words, t)
             return lo  # expand the same chunk again in the wider layout
         self.outdeg.data[lo:hi] = np.count_nonzero(enabled, axis=1)
-        words -= np.take(k.pre_words, t, axis=0)
-        words += np.take(k.post_words, t, axis=0)
+        words += np.take(k.change_words, t, axis=0)
         hashes = hash_rows(words)
         grouped = group_rows(words, hashes)
         if grouped is None:  # a truncated-hash collision in the batch: probe every row
@@ -334,11 +333,12 @@ class Explorer:
         self.footprint = sum(g.data.nbytes for g in held) + self.index.slots.nbytes
         markings = self._markings()
         self.store = _Grower(np.uint64, 1)  # let the packed store go before edges are joined
-        # State numbers in 32 bits whenever they fit: 12 bytes an edge instead of 20.
+        # State numbers in 32 bits whenever they fit, transitions in 16: 10 bytes an edge
+        # instead of 20.
         index = np.int32 if n < 2**31 else np.int64
         src = np.repeat(np.arange(n, dtype=index), self.outdeg.data[:n])
         dst = _join(self.dst, self.edges, index)
-        fired = _join(self.fired, self.edges, np.int32)
+        fired = _join(self.fired, self.edges, self.fired_type)  # int16 below 2**15 transitions
         return ReachabilityGraph(
             net=self.net,
             semantics=self.semantics,

@@ -249,8 +249,10 @@ class Kernel:
     enabling: _Tester
     overflow: _Overflow | None  # None: no firing can overflow a lane
     dead: np.ndarray  # (T,) bool under this layout
-    pre_words: np.ndarray  # (T, words) uint64
-    post_words: np.ndarray
+    # (T, words) uint64: post - pre, wrapping. Adding it to an enabled marking's words
+    # gives the same bits as subtracting pre then adding post (arithmetic mod 2**64),
+    # and those are exact lane by lane: one gather an edge instead of two.
+    change_words: np.ndarray
 
 
 def _slot_layout(trans: np.ndarray, transitions: int) -> tuple[int, np.ndarray]:
@@ -283,8 +285,7 @@ def build_kernel(net: Net, tests: Tests, layout: Layout, bounds: np.ndarray | No
         enabling=enabling,
         overflow=_overflow(net, layout, live, bounds),
         dead=dead,
-        pre_words=layout.pack(pre),
-        post_words=layout.pack(post),
+        change_words=layout.pack(post) - layout.pack(pre),
     )
 
 
