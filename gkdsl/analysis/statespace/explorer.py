@@ -49,6 +49,7 @@ _PROGRESS_SECONDS = 0.25
 _TARGET_PAIRS = 1 << 18  # (state, transition) successors per chunk: enough to amortise numpy
 _MAX_CELLS = 1 << 24  # cap on chunk states * (places + transitions * tests)
 _UNPACK_ROWS = 1 << 14  # rows unpacked at a time: keeps the temporaries in cache
+_MARKING_ROWS = 1 << 12  # rows unpacked at a time into the markings: the fastest here
 
 
 class _Grower:
@@ -320,8 +321,8 @@ class Explorer:
     def _markings(self) -> np.ndarray:
         layout = self.kernel.layout
         out = np.empty((self.n, self.places), dtype=layout.lane_type)
-        for lo in range(0, self.n, _UNPACK_ROWS):
-            hi = min(self.n, lo + _UNPACK_ROWS)
+        for lo in range(0, self.n, _MARKING_ROWS):
+            hi = min(self.n, lo + _MARKING_ROWS)
             out[lo:hi] = layout.unpack(self.store.data[lo:hi])
         return out
 

@@ -10,6 +10,7 @@ enabledness rules out borrows and the lane widths rule out carries.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,10 +85,17 @@ class Layout:
 
     def unpack(self, words: np.ndarray) -> np.ndarray:
         """(rows, words) uint64 -> (rows, P) counts in the narrowest unsigned dtype."""
-        # One word (the usual case) broadcasts; more need a gather of each lane's word.
-        source = words[:, :1] if self.words == 1 else np.take(words, self.word, axis=1)
-        lanes = (source >> self.shift) & self.lane_max.astype(np.uint64)
-        return lanes.astype(self.lane_type)
+        # Places fill words in order: each word's lanes are one slice of columns, cut
+        # from the word by broadcasting (a gather of each lane's word is much slower).
+        out = np.empty((words.shape[0], self.width.size), dtype=self.lane_type)
+        lane_max = self.lane_max.astype(np.uint64)
+        bounds = [*self.starts.tolist(), self.width.size]
+        for a, b in itertools.pairwise(bounds):
+            w = int(self.word[a])
+            lanes = words[:, w : w + 1] >> self.shift[a:b]
+            lanes &= lane_max[a:b]
+            out[:, a:b] = lanes
+        return out
 
 
 def lane_layout(widths: np.ndarray) -> Layout:
