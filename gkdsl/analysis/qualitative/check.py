@@ -12,7 +12,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -47,9 +47,11 @@ from gkdsl.analysis.qualitative.properties import (
 )
 from gkdsl.analysis.statespace.bounds import ProvedBounds, marking_bound, place_bounds
 from gkdsl.analysis.statespace.explorer import build_graph
-from gkdsl.language import ir
 from gkdsl.net.build import predicate_id, predicate_label
 from gkdsl.net.model import Layer, Net, Transition
+
+if TYPE_CHECKING:  # a PNML check does not pay the language's import
+    from gkdsl.language import ir
 
 REPORTED_DEAD_MARKINGS = 20  # with a shortest trace each; the count is always exact
 TERMINAL_SHOWN = 3  # terminal markings named in the text report
