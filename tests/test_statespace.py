@@ -428,3 +428,39 @@ def test_engine_matches_naive_bfs(net: Net, semantics: Semantics) -> None:
     on &= ((cap == 0)[None, None] | (after <= cap[None, None])).all(axis=2)
     assert graph.vanishing.tolist() == (on & instant).any(axis=1).tolist()
     _check_consistent(graph)
+
+
+# -- batch grouping and its exact fallback ------------------------------------------------
+
+
+def test_group_rows_groups_equal_rows_led_by_their_first() -> None:
+    from gkdsl.analysis.statespace.index import group_rows, hash_rows
+
+    words = np.array([[5, 1], [7, 2], [5, 1], [9, 9], [7, 2], [5, 1]], dtype=np.uint64)
+    grouped = group_rows(words, hash_rows(words))
+    assert grouped is not None
+    leaders, group = grouped
+    assert sorted(leaders.tolist()) == [0, 1, 3]
+    assert [int(leaders[g]) for g in group] == [0, 1, 0, 3, 1, 0]
+
+
+def test_group_rows_gives_up_on_rows_that_share_a_hash() -> None:
+    from gkdsl.analysis.statespace.index import group_rows
+
+    words = np.array([[1], [2], [1]], dtype=np.uint64)
+    same = np.full(3, 12345, dtype=np.uint64)  # two different rows, one hash
+    assert group_rows(words, same) is None
+
+
+@pytest.mark.parametrize("model", ["FMS-PT-00002", "Dekker-PT-010", "ResAllocation-PT-R003C002"])
+def test_the_exact_probing_path_builds_the_same_graph(
+    model: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from gkdsl.analysis.statespace import explorer
+
+    net = load(MCC_DIR / f"{model}.pnml")
+    grouped = build_graph(net)
+    monkeypatch.setattr(explorer, "group_rows", lambda words, hashes: None)
+    probed = build_graph(net)
+    for field in ("markings", "src", "dst", "transition", "parent", "parent_transition"):
+        assert np.array_equal(getattr(grouped, field), getattr(probed, field)), field
