@@ -199,8 +199,13 @@ def _components(graph: ReachabilityGraph, out_degree: np.ndarray | None = None) 
 
 
 def _reversed(adjacency: csr_matrix) -> csr_matrix:
-    flipped = adjacency.T.tocsr()  # scipy's counting sort; its weights are let go at once
-    return csr_matrix((adjacency.data[: flipped.indices.size], flipped.indices, flipped.indptr),
+    """The edges turned round, by scipy's counting sort over one-byte weights (a float64
+    copy of them would cost 8 bytes an edge); the result shares the zero-stride ones."""
+    edges = adjacency.indices.size
+    marks = csr_matrix((np.ones(edges, dtype=np.int8), adjacency.indices, adjacency.indptr),
+                       shape=adjacency.shape)
+    flipped = marks.T.tocsr()
+    return csr_matrix((adjacency.data[:edges], flipped.indices, flipped.indptr),
                       shape=flipped.shape)
 
 
