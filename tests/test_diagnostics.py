@@ -57,7 +57,6 @@ NO_CASE_FILE = {
     "GK503": "state-space limit: `gkdsl check --max-states` (tests/test_check_cli.py)",
     "GK504": "timeless trap: found by the state-space analysis of check/analyze",
     "GK505": "unbounded net: found by the state-space analysis (tests/test_check_cli.py)",
-    "GK506": "a PNML net's state-count bound far above --max-states (tests/test_check_cli.py)",
     "GK007": "nesting too deep for the expansion: a 400-task chain, generated in "
              "tests/test_compile.py::test_a_very_deep_task_chain_is_a_diagnostic",
     "GK905": "a bad spec root replaced by --root: needs the flag, so it is tested in "

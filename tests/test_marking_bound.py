@@ -100,13 +100,12 @@ def test_weighted_counts_match_brute_force() -> None:
         assert _solutions(weights, caps, total) == brute
 
 
-def test_check_says_the_bound_and_warns_far_above_the_limit() -> None:
+def test_check_says_the_bound_and_never_warns_on_it() -> None:
     net = MCC / "Philosophers-PT-000010.pnml"  # 59,049 markings; bound about 1e11
     result = run_gkdsl("check", net, "--semantics", "pt", "--max-states", "1000")
     assert result.returncode == 2
-    assert "warning[GK506]" in result.stderr
-    assert result.stderr.count("GK506") == 1
-    assert result.stderr.index("GK506") < result.stderr.index("error[GK503]")
+    assert "warning" not in result.stderr  # an upper bound proves nothing: GK503 says it
+    assert "error[GK503]" in result.stderr
     report = run_gkdsl("check", MCC / "Philosophers-PT-000005.pnml", "--semantics", "pt")
     assert report.stderr == ""  # 204,800 at most: within the default limit
     assert "before exploring: at most 204,800 markings by the P-invariant bounds" in report.stdout

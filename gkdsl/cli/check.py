@@ -82,11 +82,6 @@ def _flag_properties(args: argparse.Namespace, net: Net) -> tuple[NetProperty, .
     return tuple(props)
 
 
-FAR_ABOVE = 10_000  # a bound this many times --max-states or more gets GK506: the bounds
-# are loose by orders of magnitude on compiled specs (predicate pairs multiply), so a
-# smaller factor would warn on nets that fit easily
-
-
 class _Progress:
     """States, edges and states/s on a terminal; silent when stderr is not one."""
 
@@ -106,22 +101,18 @@ class _Progress:
             print("\r\033[K", end="", file=sys.stderr, flush=True)
 
 
-def _estimate_heard(progress: _Progress | None, max_states: int, file: str,
-                    sources: SourceCache) -> Callable[[int | None], None]:
-    """What check says of the bound before exploring: on the progress line whether the
-    run fits --max-states, and GK506 once when the bound is far above it."""
+def _estimate_heard(progress: _Progress | None, max_states: int
+                    ) -> Callable[[int | None], None]:
+    """What check says of the bound before exploring, on the progress line: whether
+    the run fits --max-states. Never a warning: the bound is loose by orders of
+    magnitude on compiled specs (predicate pairs multiply: the team spec's bound is
+    2e16 for 575,141 markings), so a warning would cry wolf on nets that fit."""
     from gkdsl.analysis.qualitative.check import big_number
-    from gkdsl.source.diagnostics import Diagnostic, render
 
     def heard(bound: int | None) -> None:
         if progress is not None and bound is not None:
             fits = "fits" if bound <= max_states else "may exceed"
             progress.of = f" (at most {big_number(bound)}: {fits} --max-states)"
-        if bound is not None and bound >= FAR_ABOVE * max_states:
-            message = (f"{file}: the P-invariant bounds allow up to {big_number(bound)} "
-                       f"markings, far above --max-states ({max_states:,}): the exploration "
-                       "may stop at the limit")
-            print(render(Diagnostic("GK506", message), sources), file=sys.stderr)
 
     return heard
 
@@ -142,7 +133,7 @@ def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
     target = replace(target, properties=target.properties + _flag_properties(args, net),
                      terminals=target.terminals + terminals)
     progress = _Progress() if sys.stderr.isatty() else None
-    heard = _estimate_heard(progress, args.max_states, str(target_path), sources)
+    heard = _estimate_heard(progress, args.max_states)
     reuse_freed_memory()
     try:
         return checking.run_check(target, Semantics(args.semantics), args.max_states, progress,

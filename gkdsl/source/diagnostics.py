@@ -128,12 +128,6 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _e("GK505", "unbounded net",
        "A place can hold arbitrarily many tokens, so the reachability graph is infinite. "
        "The message shows a firing sequence that pumps the place."),
-    _w("GK506", "state space may exceed the limit",
-       "Before exploring, `gkdsl check` bounds the number of markings by the P-invariants "
-       "(each invariant's support can hold its token count in only so many ways) and the "
-       "place bounds. The bound is far above --max-states, so the exploration may stop at "
-       "the limit with GK503. It is an upper bound: the net may still fit. Raise "
-       "--max-states to be sure it will not stop."),
     # -- teams: GK6xx
     _e("GK601", "robot name outside a team",
        "`Robot.Name` names a robot's own predicate, and only a team spec places robots. A "
