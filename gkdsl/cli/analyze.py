@@ -36,7 +36,7 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.analysis.quantitative.measures import parse_measure
 
     net, unit = load_net(args.target, args.root, sources, args.werror, args.set,
-                          args.import_path)
+                          args.import_path, args.robot)
     texts = args.measure or default_measures(unit, net)
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     report = analysis.analyze(net, str(args.target), measures, args.time or (),

@@ -18,6 +18,7 @@ from gkdsl.cli.common import (
     SubParsers,
     add_import_path,
     add_max_states,
+    add_robot,
     add_root,
     add_set_flag,
     bound,
@@ -39,6 +40,7 @@ def register(sub: SubParsers) -> None:
     c.add_argument("targets", type=Path, nargs="+", metavar="TARGET",
                    help="a .gk spec or a PNML file (PIPE or ISO); several are checked in turn")
     add_root(c)
+    add_robot(c)
     add_set_flag(c)
     add_import_path(c)
     c.add_argument("--semantics", choices=[s.value for s in Semantics], default="gspn",
@@ -104,7 +106,7 @@ def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
     from gkdsl.compile.pipeline import Unit
 
     net, unit = load_net(target_path, args.root, sources, args.werror, args.set,
-                         args.import_path)
+                         args.import_path, args.robot)
     if isinstance(unit, Path):
         target = checking.target_from_net(net, str(target_path))
     else:

@@ -23,6 +23,7 @@ from gkdsl.source.span import Span
 if TYPE_CHECKING:
     from gkdsl.analysis.fanout import Workers
     from gkdsl.analysis.graph import Condition
+    from gkdsl.compile.pipeline import Pass, Unit
     from gkdsl.net.model import Net
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 70
@@ -234,6 +235,58 @@ def add_root(parser: argparse.ArgumentParser, text: str = "task to build instead
     parser.add_argument("--root", type=task_name, help=text)
 
 
+def add_robot(parser: argparse.ArgumentParser, text: str = "of a team spec: this robot "
+              "with the world only (its own view)") -> None:
+    parser.add_argument("--robot", type=robot_name, help=text)
+
+
+def robot_name(text: str) -> str:
+    """--robot: a robot's name as a team writes it (it becomes part of file names)."""
+    if not _NAME.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a robot name (letters, digits "
+                                         "and _, not starting with a digit)")
+    return text
+
+
+def _robot_span(robot: str) -> Span | None:
+    """Where --robot's value stands on the command line (`--robot R` or `--robot=R`)."""
+    args = Parser.argv
+    for i in range(len(args) - 1, -1, -1):
+        if args[i] == f"--robot={robot}":
+            column = _argument_starts(args)[i] + len("--robot=")
+            return Span(COMMAND_LINE, 1, column, 1, column + len(robot))
+        if args[i] == robot and i > 0 and args[i - 1] == "--robot":
+            return span_of_argument(i)
+    return None
+
+
+def compile_target(target: Path, root: str | None, sources: SourceCache,
+                   constants: Sequence[tuple[str, float]] = (), search: Sequence[Path] = (),
+                   robot: str | None = None, passes: tuple[Pass, ...] | None = None) -> Unit:
+    """compile_spec for a command (by default ANALYSE's passes: no drawing), with an
+    unknown --robot, or --robot on a one-robot spec, shown with a caret under the
+    robot's name. Every command that takes --robot compiles through here."""
+    from gkdsl.compile.pipeline import ANALYSE, compile_spec
+
+    try:
+        return compile_spec(target, root, sources, constants,
+                            ANALYSE if passes is None else passes, search, robot)
+    except GkError as exc:
+        if robot is None:
+            raise
+        span = _robot_span(robot)
+        raise GkError(*(replace(d, span=span) if d.code == "GK602" and d.span is None else d
+                        for d in exc.diagnostics)) from None
+
+
+def pnml_refuses(flags: Sequence[tuple[str, object]]) -> None:
+    """--root, --set, --robot, ... given (not None, not empty) with a PNML target: a
+    GK004 under the flag."""
+    for flag, value in flags:
+        if value:
+            raise GkError(cli_error(f"{flag} applies to .gk specs, not to PNML files", flag))
+
+
 def add_worker_flags(parser: argparse.ArgumentParser, what: str) -> None:
     """--jobs and --scheduler, for the commands whose runs are independent."""
     parser.add_argument("--jobs", type=positive_int, default=None, metavar="N",
@@ -265,10 +318,11 @@ def workers_of(args: argparse.Namespace) -> Workers:
 
 
 def add_target_arguments(c: argparse.ArgumentParser) -> None:
-    """TARGET, --root, --max-states, --werror, --set and --import-path, as analyze,
+    """TARGET, --root, --robot, --max-states, --werror, --set and --import-path, as analyze,
     simulate and sweep take."""
     c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
     add_root(c)
+    add_robot(c)
     add_max_states(c)
     c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
     add_set_flag(c)
@@ -295,14 +349,14 @@ def report_warnings(warnings: Sequence[Diagnostic], sources: SourceCache, werror
 
 def load_net(target: Path, root: str | None, sources: SourceCache,
              werror: bool = False, constants: Sequence[tuple[str, float]] = (),
-             search: Sequence[Path] = ()) -> tuple[Net, object]:
-    """The full net of TARGET and, for a spec, the compiled unit (else the path)."""
-    from gkdsl.compile.pipeline import ANALYSE, compile_spec
+             search: Sequence[Path] = (), robot: str | None = None) -> tuple[Net, object]:
+    """The full net of TARGET and, for a spec, the compiled unit (else the path);
+    of a team with ``robot``, that robot with the world."""
     from gkdsl.net.pnml.read import read_pnml
     from gkdsl.source.diagnostics import render
 
     if target.suffix == ".gk":
-        unit = compile_spec(target, root, sources, constants, ANALYSE, search)
+        unit = compile_target(target, root, sources, constants, search, robot)
         for w in unit.warnings:
             print(render(w, sources), file=sys.stderr)
         if werror and unit.warnings:
@@ -310,10 +364,7 @@ def load_net(target: Path, root: str | None, sources: SourceCache,
                                      "errors (--werror)"))
         assert unit.net is not None
         return unit.net, unit
-    if root is not None:
-        raise GkError(cli_error("--root applies to .gk specs, not to PNML files", "--root"))
-    if constants:
-        raise GkError(cli_error("--set applies to .gk specs, not to PNML files", "--set"))
+    pnml_refuses((("--root", root), ("--set", constants), ("--robot", robot)))
     return read_pnml(target, read_target(target, sources)), target
 
 

@@ -12,8 +12,10 @@ from gkdsl.cli.common import (
     Parser,
     SubParsers,
     add_import_path,
+    add_robot,
     add_root,
     add_set_flag,
+    compile_target,
     inputs_of,
     report_warnings,
     span_of_argument,
@@ -44,7 +46,7 @@ def register(sub: SubParsers) -> None:
                    help="comma-separated: pipe, pnml, dot, svg (default pipe,pnml)")
     c.add_argument("--layers", action="store_true",
                    help="also write each layer's net (of a team: each robot's)")
-    c.add_argument("--robot", help="of a team spec: compile this robot with the world only")
+    add_robot(c, "of a team spec: compile this robot with the world only")
     c.add_argument("--werror", action="store_true", help="treat warnings as errors")
     add_set_flag(c)
     add_import_path(c)
@@ -80,11 +82,11 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.cli.output import write_all
     from gkdsl.compile.emit import render as render_net
     from gkdsl.compile.layout.engine import layout
-    from gkdsl.compile.pipeline import compile_spec
+    from gkdsl.compile.pipeline import COMPILE
 
     try:
-        unit = compile_spec(args.spec, args.root, sources, args.set,
-                            search=args.import_path, robot=args.robot)
+        unit = compile_target(args.spec, args.root, sources, args.set, args.import_path,
+                              args.robot, COMPILE)
     except GkError as exc:
         raise GkError(*(_on_command_line(d, args) for d in exc.diagnostics)) from None
     if report_warnings(unit.warnings, sources, args.werror):

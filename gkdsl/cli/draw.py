@@ -16,8 +16,11 @@ from gkdsl.cli.common import (
     EXIT_BAD_INPUT,
     EXIT_OK,
     SubParsers,
+    add_robot,
     add_set_flag,
     cli_error,
+    compile_target,
+    pnml_refuses,
     report_warnings,
 )
 from gkdsl.net.model import Layer, Net
@@ -30,6 +33,7 @@ def register(sub: SubParsers) -> None:
     d = sub.add_parser("draw", help="draw a spec's net, a layer or a PNML file as SVG")
     d.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
     d.add_argument("--root", help="task to build instead of the spec's root")
+    add_robot(d)
     d.add_argument("--layer", choices=LAYERS, help="draw this layer's net, not the full net")
     d.add_argument("-o", "--output", type=Path, required=True, help="the SVG file to write")
     d.add_argument("--relayout", action="store_true",
@@ -40,9 +44,10 @@ def register(sub: SubParsers) -> None:
 
 
 def _spec_net(args: argparse.Namespace, sources: SourceCache) -> Net | None:
-    from gkdsl.compile.pipeline import compile_spec
+    from gkdsl.compile.pipeline import COMPILE
 
-    unit = compile_spec(args.target, args.root, sources, args.set)
+    unit = compile_target(args.target, args.root, sources, args.set, robot=args.robot,
+                          passes=COMPILE)
     if report_warnings(unit.warnings, sources, args.werror):
         return None
     assert unit.net is not None and unit.layers is not None
@@ -50,18 +55,22 @@ def _spec_net(args: argparse.Namespace, sources: SourceCache) -> Net | None:
         return unit.net
     from gkdsl.compile.layout.engine import layout
 
-    return layout({n.name.rsplit(".", 1)[-1]: n for n in unit.layers.all()}[args.layer])
+    layers = unit.layers.all()
+    team = unit.spec.team if unit.spec is not None else None
+    if team is not None and args.robot is None and args.layer != Layer.ENVIRONMENT.value:
+        # each robot has its own: drawing the last one's would be a silent pick
+        robots = ", ".join(r.name for r in team.robots)
+        raise GkError(cli_error(f"a team has one {args.layer} layer per robot; name it with "
+                                f"--robot (robots: {robots})", args.layer))
+    return layout({n.name.rsplit(".", 1)[-1]: n for n in layers}[args.layer])
 
 
 def _file_net(args: argparse.Namespace) -> Net:
     from gkdsl.compile.layout.engine import layout
     from gkdsl.net.pnml.read import read_pnml
 
-    for flag, value in (("--root", args.root), ("--layer", args.layer)):
-        if value is not None:
-            raise GkError(cli_error(f"{flag} applies to .gk specs, not to PNML files", flag))
-    if args.set:
-        raise GkError(cli_error("--set applies to .gk specs, not to PNML files", "--set"))
+    pnml_refuses((("--root", args.root), ("--layer", args.layer), ("--set", args.set),
+                  ("--robot", args.robot)))
     net = read_pnml(args.target)
     unplaced = [p.id for p in net.places if p.position is None]
     unplaced += [t.id for t in net.transitions if t.position is None]

@@ -24,6 +24,7 @@ from gkdsl.cli.common import (
     SubParsers,
     add_import_path,
     add_max_states,
+    add_robot,
     add_root,
     add_set_flag,
     add_worker_flags,
@@ -31,6 +32,7 @@ from gkdsl.cli.common import (
     argv_span,
     bound,
     cli_error,
+    compile_target,
     flag_condition,
     inputs_of,
     load_net,
@@ -76,6 +78,8 @@ def register(sub: SubParsers) -> None:
     c.add_argument("spec", type=Path, metavar="SPEC", help="a .gk spec with `reward` lines")
     add_root(c, "task to learn on (default: the innermost task containing every choice "
              "point, e.g. BallInterception for the goalkeeper)")
+    add_robot(c, "of a team spec: learn this robot's choice points, with the world only "
+              "(its own view)")
     add_import_path(c)
     c.add_argument("--episodes", type=positive_int, default=DEFAULT_EPISODES,
                    help=f"episodes per repeat (default {DEFAULT_EPISODES:,})")
@@ -129,20 +133,19 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.analysis.learning.unit import command_line, learn_unit
     from gkdsl.cli.output import write_all
     from gkdsl.compile.pipeline import parse_pass, resolve_pass
-    from gkdsl.compile.pipeline import run as run_passes
 
     if args.spec.suffix != ".gk":
         raise GkError(cli_error("learn needs a .gk spec: rewards, terminal conditions and "
                                 "choice points are declared there", str(args.spec)))
     root = args.root
     if root is None:
-        spec = run_passes(args.spec, None, (parse_pass, resolve_pass), sources,
-                          search=args.import_path).spec
+        spec = compile_target(args.spec, None, sources, search=args.import_path,
+                              robot=args.robot, passes=(parse_pass, resolve_pass)).spec
         assert spec is not None
         # a team has no root: every robot's plan is in its net, every choice point learned
         root = None if spec.team is not None else default_root(spec)
     net, unit = load_net(args.spec, root, sources, args.werror, args.set,
-                         args.import_path)
+                         args.import_path, args.robot)
     if args.reward:
         unit = _with_rewards(unit, args.reward)
     goal = None if args.goal is None else (flag_condition(net, args.goal), args.goal)

@@ -41,7 +41,7 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.analysis.quantitative.tokengame import simulate
 
     net, unit = load_net(args.target, args.root, sources, args.werror, args.set,
-                          args.import_path)
+                          args.import_path, args.robot)
     texts = args.measure or default_measures(unit, net)[::2]
     measures = [parse_measure(net, text, argv_span(text)) for text in texts]
     until = args.horizon or DEFAULT_HORIZON

@@ -88,7 +88,7 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.cli.output import write_all
 
     net, unit = load_net(args.target, args.root, sources, args.werror, args.set,
-                          args.import_path)
+                          args.import_path, args.robot)
     options = options_of(net, args.choice)
     swept = args.option or next(iter(options))
     fixed = dict(args.fix or ())
