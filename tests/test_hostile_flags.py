@@ -45,11 +45,21 @@ def test_bad_seed_is_a_gk004_under_the_value(three_way: Path, command: str,
 
 
 @pytest.mark.parametrize("command", ["compile", "check", "analyze", "simulate", "learn"])
-@pytest.mark.parametrize("value", ["", " ", "../escape", "a/b", "T.x", "1T", "T\x1b[2J"])
+@pytest.mark.parametrize("value", ["", " ", "../escape", "a/b", "T.", ".T", "A.B.x", "T..x",
+                                   "1T", "A.1T", "T\x1b[2J"])
 def test_root_that_is_not_a_task_name_is_refused(tmp_path: Path, three_way: Path,
                                                  command: str, value: str) -> None:
     result = run_capped(command, three_way, "--root", value, cwd=tmp_path)
     assert_error(result, "GK004", "is not a task name")
+    assert not list(tmp_path.glob("*.pnml")), "nothing may be written"
+
+
+@pytest.mark.parametrize("command", ["compile", "check"])
+def test_robot_task_root_is_for_teams(tmp_path: Path, three_way: Path, command: str) -> None:
+    """`--root T.x` passes the flag's type (a team's roots are Robot.Task) and is an
+    unknown root of a one-robot spec, with nothing written."""
+    result = run_capped(command, three_way, "--root", "T.x", cwd=tmp_path)
+    assert_error(result, "GK104", "T.x")
     assert not list(tmp_path.glob("*.pnml")), "nothing may be written"
 
 

@@ -136,3 +136,14 @@ def test_robot_on_a_pnml_file(command: str, tmp_path: Path) -> None:
     result = run_gkdsl(command, tmp_path / "duo.pnml", "--robot", "A", *extra)
     assert result.returncode == 2
     assert "error[GK004]: --robot applies to .gk specs, not to PNML files" in result.stderr
+
+
+def test_root_robot_task_on_the_command_line(tmp_path: Path) -> None:
+    """A team's --root is Robot.Task (the team experiment learns on
+    Keeper.BallInterception): the flag's type lets it through."""
+    out = _ok("compile", TEAM, "--root", "Keeper.BallInterception", "-o", tmp_path,
+              "--format", "pnml")
+    assert (tmp_path / "team.Keeper.BallInterception.pnml").is_file(), out
+    assert _markings(_ok("check", DUO, "--root", "A.Play")) == _markings(_ok("check", DUO))
+    result = run_gkdsl("check", DUO, "--root", "C.Play")
+    assert result.returncode == 2 and "error[GK104]" in result.stderr

@@ -141,14 +141,16 @@ def positive_int(text: str) -> int:
 
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_TASK = re.compile(r"(?:[A-Za-z_][A-Za-z0-9_]*\.)?[A-Za-z_][A-Za-z0-9_]*")
 
 
 def task_name(text: str) -> str:
-    """--root: a task's name as the grammar writes it (not empty, no path characters:
-    the name becomes part of output file names)."""
-    if not _NAME.fullmatch(text):
+    """--root: a task's name as the grammar writes it, or of a team Robot.Task (not
+    empty, no path characters: the name becomes part of output file names)."""
+    if not _TASK.fullmatch(text):
         raise argparse.ArgumentTypeError(f"'{text}' is not a task name (letters, digits "
-                                         "and _, not starting with a digit)")
+                                         "and _, not starting with a digit; of a team, "
+                                         "Robot.Task)")
     return text
 
 
