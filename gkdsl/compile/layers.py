@@ -455,6 +455,8 @@ def build_team_layers(spec: ir.Spec, team: ir.Team) -> Layers:
     higher priority): the vanishing markings are then a sum over the robots
     instead of a product of every interleaving.
     """
+    for robot in team.robots:  # each robot's plan is measured before any is expanded
+        check_expansion(spec, robot.root)
     nets = [environment_layer(spec)]
     for i, robot in enumerate(team.robots):
         nets.append(executor_layer(spec, _actions_of(spec, robot.root), robot.name))
