@@ -23,7 +23,9 @@ neither a decision nor a terminal or dead marking can be reached any more (the n
 then runs forever with nothing to decide: "never ends"). Between two epochs the net
 passes through vanishing and tangible markings alike; the distribution over the
 next epoch is computed through the embedded jump chain of the whole graph by one
-sparse LU solve, ``X = (I - P_NN)^-1 P_NE``, never by enumerating paths. Markings
+sparse LU factorisation, ``X = (I - P_NN)^-1 P_NE``, never by enumerating paths (its
+right-hand sides solved a block of columns at a time, and only the rows that are read
+kept, so memory stays bounded for a team's thousands of decisions). Markings
 after the last decision (a catch in progress, say) are part of the final leg, so
 what happens there, a goal or a catch, still counts.
 
@@ -256,7 +258,10 @@ def decision_mdp(
     inner_at = np.full(n, -1, dtype=np.int64)
     inner_states = np.flatnonzero(inner)
     inner_at[inner_states] = np.arange(inner_states.size)
-    solved = _solve_legs(inner_at, inner_states.size, src, dst, prob, impulse, column, size)
+    # legs are read only from the initial marking and from a decision's successors
+    leaving = np.concatenate([[0], *(dst[ptr[s]:ptr[s + 1]] for s in states.tolist())])
+    solved = _solve_legs(inner_at, inner_states.size, src, dst, prob, impulse, column, size,
+                         inner_at[leaving])
     support = _epoch_support(inner_at, inner_states.size, src, dst, column)
     width = size + len(ENDS)
 
@@ -271,8 +276,9 @@ def decision_mdp(
         reward = float(weights @ immediate)
         if np.any(~direct):
             w = weights[~direct]
-            out += w @ solved[here[~direct], :-1]
-            reward += float(w @ solved[here[~direct], -1])
+            rows = solved.rows(here[~direct])
+            out += w @ rows[:, :-1]
+            reward += float(w @ rows[:, -1])
             # Rounding in the LU leaves ~1e-17 on epochs that no path reaches: a
             # no-op loop back to the same decision must not "end" with that mass.
             bits = 0
@@ -355,27 +361,60 @@ def decision_mdp(
     )
 
 
+@dataclass(frozen=True)
+class _Legs:
+    """The solved legs of the markings between epochs that are read: row ``at[k]`` of
+    ``table`` for in-between marking ``k`` (-1: not kept), sparse."""
+
+    at: np.ndarray  # (in-between markings,)
+    table: sp.csr_matrix  # (kept, width + 1)
+
+    def rows(self, inner: np.ndarray) -> np.ndarray:
+        return np.asarray(self.table[self.at[inner]].toarray())
+
+
+# Right-hand sides solved at once: a block of columns of the in-between markings,
+# at most this many numbers (128 MB). All at once, the whole team's MDP (206,376
+# in-between markings, 5,633 decisions) needed 9.3 GB for the right-hand side and
+# as much again for the solution.
+_BLOCK_NUMBERS = 1 << 24
+
+
 def _solve_legs(inner_at: np.ndarray, size_n: int, src: np.ndarray, dst: np.ndarray,
-                prob: np.ndarray, impulse: np.ndarray, column: np.ndarray, size: int
-                ) -> np.ndarray:
-    """For every marking between epochs: the distribution over the epoch it reaches
-    first (columns: decisions, then the four ends) and, last column, the expected
-    reward collected on the way. One sparse LU of I - P_NN, all right-hand sides at
-    once. Every such marking reaches an epoch, so the matrix is nonsingular."""
+                prob: np.ndarray, impulse: np.ndarray, column: np.ndarray, size: int,
+                wanted: np.ndarray) -> _Legs:
+    """For the ``wanted`` markings between epochs (their in-between index; -1s are
+    ignored): the distribution over the epoch each reaches first (columns: decisions,
+    then the four ends) and, last column, the expected reward collected on the way.
+    One sparse LU of I - P_NN, its right-hand sides solved a block of columns at a
+    time, of each block's solution only the wanted rows kept. Every such marking
+    reaches an epoch, so the matrix is nonsingular."""
     width = size + len(ENDS)
+    kept = np.unique(wanted[wanted >= 0])
+    at = np.full(size_n, -1, dtype=np.int64)
+    at[kept] = np.arange(kept.size)
     if size_n == 0:
-        return np.zeros((0, width + 1))
+        return _Legs(at, sp.csr_matrix((0, width + 1)))
     from_inner = inner_at[src] >= 0
     s, t, p, c = src[from_inner], dst[from_inner], prob[from_inner], impulse[from_inner]
     rows = inner_at[s]
     to_inner = inner_at[t] >= 0
     p_nn = sp.csr_matrix((p[to_inner], (rows[to_inner], inner_at[t[to_inner]])),
                          shape=(size_n, size_n))
-    rhs = np.zeros((size_n, width + 1))
-    np.add.at(rhs, (rows[~to_inner], column[t[~to_inner]]), p[~to_inner])
-    np.add.at(rhs[:, -1], rows, p * c)
     lu = spla.splu((sp.identity(size_n, format="csc") - p_nn).tocsc())
-    return np.asarray(lu.solve(rhs), dtype=float)
+    out_rows, out_cols, out_p = rows[~to_inner], column[t[~to_inner]], p[~to_inner]
+    step = max(1, _BLOCK_NUMBERS // size_n)
+    blocks = []
+    for lo in range(0, width + 1, step):
+        hi = min(lo + step, width + 1)
+        rhs = np.zeros((size_n, hi - lo))
+        # np.add.at sums in edge order within each block, as one solve of all columns did
+        here = (out_cols >= lo) & (out_cols < hi)
+        np.add.at(rhs, (out_rows[here], out_cols[here] - lo), out_p[here])
+        if hi == width + 1:
+            np.add.at(rhs[:, -1], rows, p * c)
+        blocks.append(sp.csr_matrix(np.asarray(lu.solve(rhs), dtype=float)[kept]))
+    return _Legs(at, sp.csr_matrix(sp.hstack(blocks, format="csr")))
 
 
 def _epoch_support(inner_at: np.ndarray, size_n: int, src: np.ndarray, dst: np.ndarray,
