@@ -174,3 +174,45 @@ def test_duo_learns_both_robots_choice_points() -> None:
     assert result.returncode == 0, result.stderr
     text = result.stdout
     assert "A.Approach" in text and "B.Approach" in text
+
+
+def test_team_analyzes_a_small_task() -> None:
+    """analyze on specs/team.gk itself, on the keeper's GKStop (thousands of markings,
+    not the team's half million): both robots are in the chain."""
+    result = run_gkdsl("analyze", TEAM, "--root", "Keeper.GKStop", "--measure",
+                       "P(ever BallInGoal)", "--measure", "P(ever Back.DefHasBall)",
+                       "--format", "json")
+    assert result.returncode == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert 0 < doc["conditions"]["P(ever BallInGoal)"] < 1
+    assert 0 <= doc["conditions"]["P(ever Back.DefHasBall)"] <= 1
+    text = json.dumps(doc)
+    assert "Keeper." in text and "Back." in text
+
+
+def test_team_simulates_a_small_task() -> None:
+    result = run_gkdsl("simulate", TEAM, "--root", "Keeper.GKStop", "--runs", "50",
+                       "--horizon", "50", "--measure", "P(ever BallInGoal)", "--format",
+                       "json")
+    assert result.returncode == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert {"Keeper.GKHasBall", "Back.DefHasBall"} <= set(doc["expected_tokens"])
+
+
+def test_counterexample_traces_say_which_robot_did_what() -> None:
+    """A failed `never B.HasBall` on the duo: every plan step and action of the
+    trace names its robot, and the one that takes the ball is B."""
+    result = run_gkdsl("check", DUO, "--never", "B.HasBall")
+    assert result.returncode == 1
+    text = result.stdout.split("[FAIL] never B.HasBall (--never)", 1)[1]
+    steps = re.findall(r"^\s+\d+\. (.*) \[", text, re.MULTILINE)
+    assert steps, text
+    for step in steps:
+        assert re.match(r"(A|B)\.Play |action (A|B)\.", step), step
+    assert steps[-1] == "action B.Grab achieves B.HasBall"
+    assert any(s.startswith("B.Play chooses ") for s in steps)
+    doc = json.loads(run_gkdsl("check", DUO, "--never", "B.HasBall", "--format",
+                               "json").stdout)
+    trace = next(p["trace"] for p in doc["properties"] if p["name"].startswith("never B."))
+    assert trace[-1] == "B.Grab.HasBall"
+    assert all(t.split(".")[0] in {"A", "B"} for t in trace)
