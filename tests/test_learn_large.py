@@ -4,11 +4,12 @@ decision markings instead of all of them."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
 import pytest
-from util import DATA, ROOT
+from util import DATA, ROOT, run_gkdsl
 
 import gkdsl.analysis.learning.mdp as mdp_module
 from gkdsl.analysis.learning.mdp import DecisionMDP
@@ -42,3 +43,29 @@ def test_legs_solved_in_blocks_are_the_legs_solved_at_once(
         np.testing.assert_allclose(b, a, rtol=0, atol=1e-15, err_msg=name)
         assert np.array_equal(a > 0, b > 0), name  # the same support: no stray mass
     assert blocks.start_reward == pytest.approx(whole.start_reward, abs=1e-12)
+
+
+def test_list_markings_caps_the_json_tables() -> None:
+    args = ["learn", GOALKEEPER, "--root", "BallInterception", "--episodes", "2000",
+            "--repeats", "1", "--runs", "0", "--format", "json"]
+    full = run_gkdsl(*args)
+    capped = run_gkdsl(*args, "--list-markings", "5")
+    assert full.returncode == 0 and capped.returncode == 0, full.stderr + capped.stderr
+    a, b = json.loads(full.stdout), json.loads(capped.stdout)
+    assert "listed" not in a and len(a["policy"]) == a["markings"]["decision"] > 5
+    assert b["listed"]["policy"] == len(b["policy"]) == 5
+    assert b["listed"]["of"] == a["markings"]["decision"]
+    # the most visited markings under the learned policy, and the same entries
+    visits = sorted((p["visits_learned"] for p in a["policy"]), reverse=True)[:5]
+    assert [p["visits_learned"] for p in b["policy"]] == visits
+    by_state = {p["state"]: p for p in a["policy"]}
+    assert all(by_state[p["state"]] == p for p in b["policy"])
+    differing = a["gap"]["states_differing"]
+    assert len(b["gap"]["states_differing"]) == min(5, len(differing))
+    # everything else is the full report's
+    for key in ("weights", "before", "after", "optimal", "written", "markings"):
+        assert a[key] == b[key], key
+    assert {k: v for k, v in a["gap"].items() if k != "states_differing"} == \
+        {k: v for k, v in b["gap"].items() if k != "states_differing"}
+    text = run_gkdsl("learn", GOALKEEPER, "--list-markings", "0")
+    assert text.returncode == 2 and "error[GK004]" in text.stderr

@@ -120,6 +120,10 @@ def register(sub: SubParsers) -> None:
     c.add_argument("-o", "--output", type=Path, metavar="OUT.gk",
                    help="write the spec with the learned weights here")
     c.add_argument("--format", choices=["text", "json"], default="text")
+    c.add_argument("--list-markings", type=positive_int, metavar="N",
+                   help="with --format json, list at most N decision markings in `policy` "
+                   "(the most visited) and in `gap.states_differing` (the largest gaps); "
+                   "default: all")
     add_max_states(c)
     add_worker_flags(c, "repeats")
     c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")
@@ -163,7 +167,7 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
         write_all({args.output: report.spec_text}, inputs_of(sources, args.spec),
                   {args.output: str(args.output)})
     if args.format == "json":
-        print(strict_json(to_json(report)))
+        print(strict_json(to_json(report, args.list_markings)))
     else:
         print(render_text(report), end="")
         if args.output is not None:

@@ -96,7 +96,28 @@ def header_lines(report: LearnReport) -> list[str]:
     return out
 
 
-def to_json(report: LearnReport) -> dict[str, Any]:
+def _listed(policy: list[dict[str, Any]], differing: list[dict[str, Any]],
+            limit: int | None) -> tuple[list[dict[str, Any]], list[dict[str, Any]],
+                                        dict[str, Any] | None]:
+    """At most ``limit`` decision markings of each list: the ones the learned policy
+    visits most, and the differing ones it reaches with the largest value gaps. A
+    large MDP's full tables (the team's: 2,165 markings, 2.8 MB) say little to a
+    reader that the weights, the values and these do not."""
+    if limit is None or (len(policy) <= limit and len(differing) <= limit):
+        return policy, differing, None
+    shown = sorted(policy, key=lambda e: (-e["visits_learned"], e["state"]))[:limit]
+    gaps = sorted(differing, key=lambda x: (not x["reached"], -abs(x["value_gap"]),
+                                            x["state"]))[:limit]
+    return shown, gaps, {
+        "policy": len(shown), "states_differing": len(gaps), "of": len(policy),
+        "rule": "policy: the decision markings with the most expected visits under the "
+                "learned policy; states_differing: reached ones first, largest value gap "
+                "first (--list-markings)"}
+
+
+def to_json(report: LearnReport, limit: int | None = None) -> dict[str, Any]:
+    """The report as JSON; ``limit``: list at most that many decision markings in
+    `policy` and in `gap.states_differing` (see _listed), else all of them."""
     mdp, opt, s = report.mdp, report.optimum, report.settings
     rows = report.rows
     after = rows["after"].evaluation
@@ -154,7 +175,8 @@ def to_json(report: LearnReport) -> dict[str, Any]:
                               "visits_optimal": entry["visits_optimal"],
                               "reached": bool(after.visits[d] > 0 or best.visits[d] > 0)})
     gaps = best.values - after.values
-    return {
+    shown, shown_differing, listed = _listed(policy, differing, limit)
+    doc = {
         "spec": report.spec,
         "root": report.root,
         "command": report.command,
@@ -201,13 +223,16 @@ def to_json(report: LearnReport) -> dict[str, Any]:
             # change either policy's value from the start (only from where they are)
             "differing_reached": sum(1 for x in differing if x["reached"]),
             "max_state_value_gap": float(gaps.max(initial=0.0)),
-            "states_differing": differing,
+            "states_differing": shown_differing,
         },
-        "policy": policy,
+        "policy": shown,
         "learning_curve": report.curve,
         "learning": {"decisions": report.learning.steps, "truncated": report.learning.truncated},
         "notes": list(report.notes),
     }
+    if listed is not None:
+        doc["listed"] = listed
+    return doc
 
 
 def render_text(report: LearnReport) -> str:
