@@ -22,6 +22,11 @@ OUT = Path("generated/experiments")
 SPEC = "specs/goalkeeper.gk"
 SIM = ["--runs", "2000", "--seed", "7", "--horizon", "300"]
 TEAM = "specs/team.gk"
+# 3 repeats, not Fig. 10's 10: the team's MDP takes minutes to build. Its 2,165
+# decision markings are listed 20 at a time (the most visited, and the largest
+# gaps): all of them made a 2.8 MB file of per-marking Q-values nobody reads.
+TEAM_LEARN = ("learn", TEAM, "--root", "Keeper.BallInterception", "--repeats", "3",
+              "--format", "json", "--list-markings", "20")
 
 
 def gkdsl(*args: str, stdout: Path | None = None) -> str:
@@ -108,9 +113,7 @@ def learning() -> None:
 def team() -> None:
     """The keeper alone vs the keeper and a defender (specs/team.gk), in one attack
     (the keeper's Ball Interception, as Fig. 10) and over the whole half (GK Task)."""
-    # 3 repeats, not Fig. 10's 10: the team's MDP takes minutes to build and 4 GB
-    gkdsl("learn", TEAM, "--root", "Keeper.BallInterception", "--repeats", "3",
-          "--format", "json", stdout=OUT / "team-learn-BallInterception.json")
+    gkdsl(*TEAM_LEARN, stdout=OUT / "team-learn-BallInterception.json")
     for name, spec, root in (("keeper", SPEC, ["--root", "GKTask"]), ("team", TEAM, [])):
         gkdsl("simulate", spec, *root, *SIM, "--measure", "P(ever BallInGoal)",
               "--format", "json", stdout=OUT / f"team-half-{name}-simulated.json")
@@ -351,7 +354,7 @@ TEAM_README = """
 ## The team: the keeper alone vs the keeper and a defender
 
     gkdsl learn specs/team.gk --root Keeper.BallInterception --repeats 3 --format json \\
-        > generated/experiments/team-learn-BallInterception.json
+        --list-markings 20 > generated/experiments/team-learn-BallInterception.json
     gkdsl analyze specs/team.gk --measure "P(ever BallInGoal)" --format json
     gkdsl simulate specs/team.gk --runs 2000 --seed 7 --horizon 300 --measure "P(ever BallInGoal)"
 
@@ -387,7 +390,11 @@ they miss after that are within their intervals (most goals come early).
 The team's learning is joint: one decision MDP over the team's markings, the
 keeper's LeaveOrStay and KickOrCatch and the defender's PassOrClear decided
 wherever they open (docs/semantics.md, "Teams"). `team-p-goal.png` plots the
-table.
+table. `team-learn-BallInterception.json` has the weights learned for each
+robot's choice points (`weights`, `Keeper.LeaveOrStay`, ...), the figures above,
+and 20 of the decision markings (`policy`: the most visited under the learned
+policy; `gap.states_differing`: where it differs from the optimum, largest gap
+first; `listed` says how many of how many).
 """
 
 
