@@ -19,6 +19,7 @@ from gkdsl.cli.common import (
     SubParsers,
     add_import_path,
     add_max_states,
+    add_robot,
     add_root,
     add_set_flag,
     bound,
@@ -41,6 +42,7 @@ def register(sub: SubParsers) -> None:
     c.add_argument("targets", type=Path, nargs="+", metavar="TARGET",
                    help="a .gk spec or a PNML file (PIPE or ISO); several are checked in turn")
     add_root(c)
+    add_robot(c)
     add_set_flag(c)
     add_import_path(c)
     c.add_argument("--semantics", choices=[s.value for s in Semantics], default="gspn",
@@ -122,7 +124,7 @@ def _check_one(target_path: Path, args: argparse.Namespace, sources: SourceCache
     from gkdsl.analysis.qualitative import check as checking
 
     net, unit = load_net(target_path, args.root, sources, args.werror, args.set,
-                         args.import_path)
+                         args.import_path, args.robot)
     if isinstance(unit, Path):
         target = checking.target_from_net(net, str(target_path))
     else:
