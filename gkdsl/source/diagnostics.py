@@ -55,7 +55,9 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _e("GK006", "bad measure",
        "A --measure is not one of: P(ever C), P(C), P(C at T), P(C within T), time(ever C), "
        "E(place), X(transition), where C is a condition such as `BallInGoal, not GKHasBall` "
-       "and T a time. Names are predicates, place ids or labels, transition ids or labels."),
+       "and T a time. Names are predicates, place ids or labels, transition ids or labels. "
+       "Also: a time T so far that the chain, too large to square, has not come within "
+       "1e-12 of its long run when the work allowed is spent; ask P(C) instead."),
     _e("GK007", "nested too deeply",
        "Sub-tasks call each other in a chain hundreds deep, deeper than the compiler "
        "expands. Flatten the chain: a task may run several sub-tasks in sequence."),

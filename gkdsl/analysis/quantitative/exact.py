@@ -9,23 +9,25 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
-from dataclasses import dataclass, field
-from functools import cached_property
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from functools import cached_property, partial
 from typing import Any
 
 import numpy as np
 
-from gkdsl.analysis.graph import ReachabilityGraph, Semantics
+from gkdsl.analysis.graph import Condition, ReachabilityGraph, Semantics
 from gkdsl.analysis.qualitative.check import describe_marking
 from gkdsl.analysis.quantitative.ctmc.chain import TangibleChain, tangible_chain
 from gkdsl.analysis.quantitative.ctmc.longrun import expected_tokens, probability, throughput
-from gkdsl.analysis.quantitative.ctmc.reach import reach, reach_within
+from gkdsl.analysis.quantitative.ctmc.mixing import Mixed
+from gkdsl.analysis.quantitative.ctmc.reach import reach, within_times
 from gkdsl.analysis.quantitative.ctmc.steady import SteadyState, steady_state
-from gkdsl.analysis.quantitative.ctmc.transient import probability_at
+from gkdsl.analysis.quantitative.ctmc.transient import Timed, at_times
 from gkdsl.analysis.quantitative.measures import Measure, MeasureKind
 from gkdsl.analysis.statespace.explorer import build_graph
 from gkdsl.net.model import Net
+from gkdsl.source.diagnostics import GkError
 
 STEADY_STATE_SHOWN = 10  # markings listed in the text report, most probable first
 
@@ -35,6 +37,7 @@ class Value:
     measure: Measure
     value: float
     certain: bool | None = None  # for P(ever C): decided on the graph, not by rounding
+    mixed: Mixed | None = None  # a time beyond mixing: the long run, within a bound
 
 
 class ExactModel:
@@ -70,15 +73,30 @@ class ExactModel:
             return Value(m, probability(self.steady, m.condition))
         if m.kind is MeasureKind.AT:
             assert m.time is not None
-            return Value(m, float(probability_at(self.chain, m.condition, [m.time])[0]))
+            return _timed(m, partial(self.at, m.condition, m.time))
         if m.kind is MeasureKind.WITHIN:
             assert m.time is not None
-            return Value(m, float(reach_within(self.graph, m.condition, [m.time])[0]))
+            return _timed(m, partial(within_times, self.graph, m.condition, [m.time]))
         if m.kind is MeasureKind.TOKENS:
             assert m.node is not None
             return Value(m, float(self._tokens[self.net.place_index[m.node]]))
         assert m.node is not None
         return Value(m, float(self._throughput[self.net.transition_index[m.node]]))
+
+    def at(self, condition: Condition, t: float) -> Timed:
+        """P(condition at t); a far time reuses the steady state already solved."""
+        return at_times(self.chain, condition, [t], limit=lambda: self.steady.distribution)
+
+
+def _timed(m: Measure, compute: Callable[[], Timed]) -> Value:
+    """The value at m's one time; a time too far to compute is refused under m."""
+    try:
+        timed = compute()
+    except GkError as refused:
+        if m.span is None or any(d.span is not None for d in refused.diagnostics):
+            raise
+        raise GkError(*(replace(d, span=m.span) for d in refused.diagnostics)) from None
+    return Value(m, float(timed.values[0]), mixed=timed.mixed[0])
 
 
 @dataclass(frozen=True)
@@ -96,7 +114,7 @@ class AnalysisReport:
     expected_tokens: tuple[tuple[str, float], ...]
     throughput: tuple[tuple[str, float], ...]
     values: tuple[Value, ...]
-    transient: tuple[tuple[float, tuple[tuple[str, float], ...]], ...] = field(default=())
+    transient: tuple[tuple[float, tuple[Value, ...]], ...] = field(default=())
     seconds: float = 0.0
 
 
@@ -129,13 +147,14 @@ def analyze(net: Net, file: str, measures: Sequence[Measure], times: Sequence[fl
 
 
 def _transient(model: ExactModel, measures: Sequence[Measure], times: Sequence[float]
-               ) -> tuple[tuple[float, tuple[tuple[str, float], ...]], ...]:
-    """P(C at t) for every condition among the measures, at each --time."""
+               ) -> tuple[tuple[float, tuple[Value, ...]], ...]:
+    """P(C at t) for every condition among the measures, at each --time (each a
+    Value whose measure text is the condition C)."""
     conditions = {m.condition_text: m for m in measures
                   if m.kind in (MeasureKind.EVER, MeasureKind.STEADY)}
     out = []
     for t in times:
-        row = tuple((text, float(probability_at(model.chain, m.condition, [t])[0]))
+        row = tuple(_timed(replace(m, text=text, span=None), partial(model.at, m.condition, t))
                     for text, m in conditions.items())
         out.append((t, row))
     return tuple(out)
@@ -157,9 +176,25 @@ def to_json(r: AnalysisReport) -> dict[str, Any]:
         "expected_tokens": dict(r.expected_tokens), "throughput": dict(r.throughput),
         "conditions": {v.measure.text: _num(v.value) for v in r.values},
         "certain": {v.measure.text: v.certain for v in r.values if v.certain is not None},
-        "transient": [{"time": t, "conditions": dict(row)} for t, row in r.transient],
+        "beyond_mixing": _mixed_json(r.values),
+        "transient": [{"time": t, "conditions": {v.measure.text: v.value for v in row},
+                       "beyond_mixing": _mixed_json(row)} for t, row in r.transient],
         "seconds": round(r.seconds, 6),
     }
+
+
+def _mixed_json(values: Sequence[Value]) -> dict[str, dict[str, float]]:
+    """Each value of a time beyond mixing: it is the long-run value, and the value
+    at that time is within ``error_bound`` of it (proved once ``reached_at``)."""
+    return {v.measure.text: {"error_bound": v.mixed.distance, "reached_at": v.mixed.reached}
+            for v in values if v.mixed is not None}
+
+
+def _mixed_text(v: Value) -> str:
+    if v.mixed is None:
+        return ""
+    return (f" (T beyond mixing: within {v.mixed.distance:.2g} of the long-run value, "
+            f"reached at t = {v.mixed.reached:g})")
 
 
 def render_text(r: AnalysisReport) -> str:
@@ -179,10 +214,10 @@ def render_text(r: AnalysisReport) -> str:
         lines.append("measures:")
         for v in r.values:
             certain = "" if v.certain is None else (" (certain)" if v.certain else "")
-            lines.append(f"  {v.measure.text} = {v.value:.6g}{certain}")
+            lines.append(f"  {v.measure.text} = {v.value:.6g}{certain}{_mixed_text(v)}")
     for t, row in r.transient:
-        lines.append(f"at time {t:g}: " + ", ".join(f"P({c} at {t:g}) = {p:.6g}"
-                                                    for c, p in row))
+        lines.append(f"at time {t:g}: " + ", ".join(
+            f"P({v.measure.text} at {t:g}) = {v.value:.6g}{_mixed_text(v)}" for v in row))
     busy = sorted(r.throughput, key=lambda kv: -kv[1])[:STEADY_STATE_SHOWN]
     lines.append("highest throughputs (firings per unit time):")
     lines += [f"  {v:.6g}  {tid}" for tid, v in busy]

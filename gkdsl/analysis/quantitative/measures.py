@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import StrEnum
 
 from gkdsl.analysis.graph import Condition, PlaceTest
@@ -43,6 +43,7 @@ class Measure:
     time: float | None = None
     node: str | None = None  # place or transition id
     condition_text: str = ""  # C as written
+    span: Span | None = field(default=None, compare=False)  # where it was written
 
 
 _FORMS = [
@@ -123,9 +124,9 @@ def parse_measure(net: Net, text: str, span: Span | None = None) -> Measure:
             name = groups["n"].strip()
             node = _place(net, name, span) if kind is MeasureKind.TOKENS \
                 else _transition(net, name, span)
-            return Measure(stripped, kind, node=node)
+            return Measure(stripped, kind, node=node, span=span)
         time = _time(groups["t"], span) if "t" in groups else None
         return Measure(stripped, kind, condition_of(net, groups["c"], span), time,
-                       condition_text=groups["c"].strip())
+                       condition_text=groups["c"].strip(), span=span)
     raise error("GK006", f"cannot read measure '{text}'", span,
                 "forms: P(ever C), time(ever C), P(C), P(C at T), P(C within T), E(p), X(t)")

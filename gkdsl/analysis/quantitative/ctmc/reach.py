@@ -12,7 +12,7 @@ from gkdsl.analysis.graph import Condition, ReachabilityGraph
 from gkdsl.analysis.quantitative.ctmc.chain import tangible_chain
 from gkdsl.analysis.quantitative.ctmc.condition import holds
 from gkdsl.analysis.quantitative.ctmc.linalg import Method, reachable, solver
-from gkdsl.analysis.quantitative.ctmc.transient import transient
+from gkdsl.analysis.quantitative.ctmc.transient import Timed, distributions
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,11 +58,19 @@ def reach(graph: ReachabilityGraph, condition: Condition, method: Method = "auto
 def reach_within(
     graph: ReachabilityGraph, condition: Condition, times: Sequence[float]
 ) -> np.ndarray:
+    """P(condition held at some moment in [0, t]) for each t."""
+    return within_times(graph, condition, times).values
+
+
+def within_times(graph: ReachabilityGraph, condition: Condition, times: Sequence[float]
+                 ) -> Timed:
     """P(condition held at some moment in [0, t]) for each t, vanishing markings
-    included: the mass absorbed by the condition's markings made absorbing."""
+    included: the mass absorbed by the condition's markings made absorbing. A time
+    beyond that chain's mixing gets its long run, P(ever C), with a bound."""
     target = holds(graph, condition)
     if target[0]:
-        return np.ones(len(times))
+        return Timed(np.ones(len(times)), (None,) * len(times))
     chain = tangible_chain(graph, absorbing=target)
     goal = target[chain.tangible]
-    return np.asarray(transient(chain, times)[:, goal].sum(axis=1), dtype=float)
+    at, mixed = distributions(chain, times)
+    return Timed(np.clip(at[:, goal].sum(axis=1), 0.0, 1.0), mixed)

@@ -3,80 +3,156 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from gkdsl.analysis.graph import Condition
 from gkdsl.analysis.quantitative.ctmc.chain import TangibleChain
 from gkdsl.analysis.quantitative.ctmc.condition import holds
+from gkdsl.analysis.quantitative.ctmc.mixing import (
+    STEP_OVERHEAD,
+    Mixed,
+    TooSlow,
+    far_distribution,
+    steps_allowed,
+)
 from gkdsl.source.diagnostics import error
+
+Limit = Callable[[], np.ndarray]  # the long-run distribution, solved only when needed
+
+
+@dataclass(frozen=True)
+class Timed:
+    """Probabilities at given times; ``mixed[i]`` says how a time beyond the chain's
+    mixing was answered by the long run (None: uniformised up to it)."""
+
+    values: np.ndarray
+    mixed: tuple[Mixed | None, ...]
 
 
 def transient(chain: TangibleChain, times: Sequence[float]) -> np.ndarray:
-    """(len(times), n) distribution over tangible markings at each time.
+    """(len(times), n) distribution over tangible markings at each time (a time
+    beyond mixing on a large chain: the long run, within mixing.EPSILON)."""
+    return distributions(chain, times)[0]
+
+
+def distributions(chain: TangibleChain, times: Sequence[float], limit: Limit | None = None
+                  ) -> tuple[np.ndarray, tuple[Mixed | None, ...]]:
+    """The distribution at each time, and how each far time was answered.
 
     Time 0 means just after the initial immediate firings, which take no time.
+    ``limit`` gives the chain's long-run distribution (by default solved here).
     """
     stamps = np.asarray(times, dtype=float)
     if stamps.size and (not np.all(np.isfinite(stamps)) or np.any(stamps < 0)):
         raise error("GK004", f"transient times must be finite and not negative, got {list(times)}")
     out = np.zeros((stamps.size, chain.size))
+    mixed: list[Mixed | None] = [None] * stamps.size
     qt = chain.generator.T.tocsc()
     now, current = 0.0, chain.initial.copy()
+    settled: Mixed | None = None
     norm = float(abs(qt).sum(axis=0).max()) if chain.size else 0.0
     for i in np.argsort(stamps, kind="stable"):
-        if stamps[i] > now:
-            current = _advance(qt, current, float(stamps[i]) - now, norm)
-            now = float(stamps[i])
-        out[i] = current
-    return out
+        t = float(stamps[i])
+        if settled is None and t > now:
+            if norm * (t - now) <= _STEPS:
+                current = _uniformised(qt, current, t - now)
+            else:
+                current, settled = _far(chain, qt, current, now, t, norm, limit)
+            now = t
+        # a later time than one beyond mixing is beyond it too, with the same bound
+        out[i], mixed[i] = current, settled
+    return out, tuple(mixed)
 
 
 # expm_multiply takes about norm * t steps: P(C at 10**6) of a 3-state chain would
-# not finish in a minute. Past this, a small chain's exponential is taken whole by
-# scaling and squaring (time logarithmic in t, error near machine precision); a
-# chain too large to hold densely is refused rather than left to run for hours.
+# not finish in a minute. Past this many, the chain is uniformised by doubling only
+# until it has mixed (mixing.py); a small chain that mixes slowly has its
+# exponential taken whole by scaling and squaring instead (time logarithmic in t).
 _STEPS = 50_000.0
 _DENSE = 1000
+# Squaring costs k products of n^3 multiply-adds; one uniformisation step on n
+# markings costs about as much as 40 * (nonzeros + mixing's per-step overhead)
+# of them here (measured with single-threaded OpenBLAS).
+_PRODUCT_PER_STEP = 40.0
 
 
-def _advance(qt: object, current: np.ndarray, dt: float, norm: float) -> np.ndarray:
-    """The distribution ``dt`` after ``current``."""
-    import scipy.linalg as la
-    import scipy.sparse as sp
+def _far(chain: TangibleChain, qt: sp.csc_matrix, current: np.ndarray, now: float, t: float,
+         norm: float, limit: Limit | None) -> tuple[np.ndarray, Mixed | None]:
+    """The distribution at far time ``t`` from ``current`` at ``now``, with its bound."""
+    goal = limit() if limit is not None else _limit(chain)
+    work = steps_allowed(qt.nnz)
+    squarings = _squarings(norm, t - now)
+    dense = current.size <= _DENSE
+    if dense:  # try mixing for at most a quarter of what squaring would cost
+        work = min(work, squarings * current.size ** 3 / _PRODUCT_PER_STEP / 4
+                   / (qt.nnz + STEP_OVERHEAD))
 
-    assert isinstance(qt, sp.spmatrix | sp.sparray)
-    if norm * dt <= _STEPS:
-        step = np.asarray(spla.expm_multiply(qt * dt, current), dtype=float)
-    elif current.size <= _DENSE:
-        # P(dt) = P(dt / 2**k) ** (2**k): k squarings of a stochastic matrix, whose
-        # entries stay in [0, 1], so even t = 1e300 costs only a thousand products.
-        k = max(0, math.ceil(math.log2(norm) + math.log2(dt) - math.log2(_STEPS)))
-        with np.errstate(all="ignore"):
-            p = la.expm(qt.toarray() * math.ldexp(dt, -k))
-            for _ in range(k):
-                # kept column-stochastic (it is expm of Q transposed): rounding that
-                # grew the sums by 1e-16 per product would compound to inf
-                p = np.clip(p @ p, 0.0, None)
-                p /= np.maximum(p.sum(axis=0), 1e-300)
-            step = np.asarray(p @ current, dtype=float)
-    else:
-        raise error("GK006", f"time {dt:g} is too far for a chain of {current.size:,} "
-                    f"markings (about {norm * dt:.3g} uniformisation steps); use P(C) for "
-                    "the long run, or a shorter time")
+    def advance(v: np.ndarray, dt: float) -> np.ndarray:
+        return _uniformised(qt, v, dt)
+
+    try:
+        return far_distribution(advance, current, now, goal, t, norm, work)
+    except TooSlow as slow:
+        if not dense:
+            raise slow.diagnostic(t, chain.size) from None
+    return _squared(qt, current, t - now, squarings), None
+
+
+def _limit(chain: TangibleChain) -> np.ndarray:
+    from gkdsl.analysis.quantitative.ctmc.steady import steady_state
+
+    return steady_state(chain).distribution
+
+
+def _uniformised(qt: sp.csc_matrix, current: np.ndarray, dt: float) -> np.ndarray:
+    """The distribution ``dt`` after ``current``, by expm_multiply."""
+    return _cleaned(np.asarray(spla.expm_multiply(qt * dt, current), dtype=float), current)
+
+
+def _cleaned(step: np.ndarray, current: np.ndarray) -> np.ndarray:
     if not np.all(np.isfinite(step)):
-        raise error("GK006", f"time {dt:g} is too far to compute for this chain; use P(C) "
+        raise error("GK006", "the time is too far to compute for this chain; use P(C) "
                     "for the long run")
     step = np.clip(step, 0.0, None)  # rounding leaves tiny negatives
     total = step.sum()
     return step / total * current.sum() if total > 0 else step
 
 
+def _squarings(norm: float, dt: float) -> int:
+    """k such that dt / 2**k is within expm's easy range."""
+    return max(0, math.ceil(math.log2(max(norm, 1e-300)) + math.log2(dt) - math.log2(_STEPS)))
+
+
+def _squared(qt: sp.csc_matrix, current: np.ndarray, dt: float, k: int) -> np.ndarray:
+    """P(dt) = P(dt / 2**k) ** (2**k): k squarings of a stochastic matrix, whose
+    entries stay in [0, 1], so even t = 1e300 costs only a thousand products."""
+    import scipy.linalg as la
+
+    with np.errstate(all="ignore"):
+        p = la.expm(qt.toarray() * math.ldexp(dt, -k))
+        for _ in range(k):
+            # kept column-stochastic (it is expm of Q transposed): rounding that
+            # grew the sums by 1e-16 per product would compound to inf
+            p = np.clip(p @ p, 0.0, None)
+            p /= np.maximum(p.sum(axis=0), 1e-300)
+        return _cleaned(np.asarray(p @ current, dtype=float), current)
+
+
+def at_times(chain: TangibleChain, condition: Condition, times: Sequence[float],
+             limit: Limit | None = None) -> Timed:
+    """P(condition holds at time t) for each t, with how far times were answered."""
+    mask = holds(chain.graph, condition)[chain.tangible]
+    at, mixed = distributions(chain, times, limit)
+    return Timed(np.clip(at[:, mask].sum(axis=1), 0.0, 1.0), mixed)
+
+
 def probability_at(
     chain: TangibleChain, condition: Condition, times: Sequence[float]
 ) -> np.ndarray:
     """P(condition holds at time t) for each t."""
-    mask = holds(chain.graph, condition)[chain.tangible]
-    return np.asarray(transient(chain, times)[:, mask].sum(axis=1), dtype=float)
+    return at_times(chain, condition, times).values
