@@ -150,3 +150,64 @@ def test_any_flag_value_is_a_gk_error_or_a_result(tmp_path: Path, command: str,
     assert "internal error" not in err and "Traceback" not in err, (argv, err)
     if status == 2:
         assert "error[GK" in err, (argv, err)
+
+
+# -- fmt and lsp ---------------------------------------------------------------------
+_FILES = st.one_of(_VALUES, st.sampled_from(["/dev/stdin", "/dev/null", "/proc/self/environ",
+                                             ".", "..", "copy.gk", "copy.gk/", "missing.gk",
+                                             "--check", "-", "--", "\x00"]))
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                 HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_fmt_of_any_file_argument_is_a_gk_error_with_a_caret_or_a_result(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str],
+        data: st.DataObject) -> None:
+    """Relative names are taken in a scratch folder holding one valid spec, copy.gk."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "copy.gk").write_text(THREE_WAY.read_text(encoding="utf-8"), encoding="utf-8")
+    files = data.draw(st.lists(_FILES, min_size=1, max_size=3), label="files")
+    argv = ["fmt", *(["--check"] if data.draw(st.booleans(), label="--check") else []), *files]
+    status = main(argv)
+    out, err = capsys.readouterr()
+    assert status in (0, 1, 2), (argv, err)
+    assert "internal error" not in err and "Traceback" not in err, (argv, err)
+    if status == 2:
+        assert "error[GK" in err, (argv, err)
+        assert "^" in err, (argv, err)  # under the argument at fault
+    else:
+        assert {f for f in files if f != "--check"} <= {"copy.gk"}, (argv, out, err)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(extra=st.lists(st.one_of(_VALUES.map(lambda v: f"--stdio={v}"), _VALUES,
+                                st.just("--stdio")), max_size=2))
+def test_lsp_with_any_flag_value_exits_with_a_gk_error_or_at_the_end_of_input(
+        extra: list[str]) -> None:
+    """stdin is empty (closed at once), so a server that starts must stop by itself."""
+    from hostile import assert_clean, run_capped
+
+    result = run_capped("lsp", *extra, timeout=60)
+    assert result.returncode in (0, 2), (extra, result.stderr)
+    assert_clean(result)
+    if result.returncode == 2:
+        assert "error[GK" in result.stderr and "^" in result.stderr, (extra, result.stderr)
+    else:
+        assert set(extra) <= {"--stdio"}, (extra, result.stderr)
+
+
+@pytest.mark.parametrize("stdin", [b'Content-Length: 5\r\n\r\n{"a":',
+                                   b"Content-Length: 2\r\n\r\n[]",
+                                   b"Content-Length: 99999999999\r\n\r\nxx",
+                                   b"\x1b[2J\x00garbage without headers\r\n\r\n"],
+                         ids=["bad-json", "not-an-object", "huge-length", "no-headers"])
+def test_lsp_given_garbage_on_stdin_ends_without_a_traceback(tmp_path: Path,
+                                                             stdin: bytes) -> None:
+    from hostile import assert_clean, run_capped
+
+    (tmp_path / "in").write_bytes(stdin)
+    with (tmp_path / "in").open("rb") as given:
+        result = run_capped("lsp", "--stdio", stdin=given.fileno(), timeout=60)
+    assert result.returncode in (0, 2), result.stderr
+    assert_clean(result)

@@ -226,3 +226,12 @@ def test_unreadable_fifo_via_symlink_does_not_block(tmp_path: Path) -> None:
     (tmp_path / "net.pnml").symlink_to(tmp_path / "fifo")
     assert_error(run_capped("check", tmp_path / "net.pnml", timeout=60), "GK001",
                  "not a regular file")
+
+
+def test_import_name_with_a_nul_byte_is_refused_under_the_import(tmp_path: Path) -> None:
+    """A NUL inside the import's string (a spec may hold any byte) is no file name:
+    os.stat would raise ValueError, an internal error before."""
+    main = _importer(tmp_path, "a\x00b.gk")
+    result = run_capped("check", main)
+    assert_error(result, "GK001", "a file name has no NUL")
+    assert "main.gk:1:1" in result.stderr and "a\\x00b.gk" in result.stderr

@@ -21,6 +21,7 @@ from gkdsl.cli.common import (
     add_root,
     add_set_flag,
     bound,
+    file_name,
     flag_condition,
     inputs_of,
     load_net,
@@ -36,7 +37,7 @@ if TYPE_CHECKING:
 def register(sub: SubParsers) -> None:
     c = sub.add_parser("check", help="prove boundedness, liveness, deadlock freedom and "
                        "declared properties on the full net")
-    c.add_argument("targets", type=Path, nargs="+", metavar="TARGET",
+    c.add_argument("targets", type=file_name, nargs="+", metavar="TARGET",
                    help="a .gk spec or a PNML file (PIPE or ISO); several are checked in turn")
     add_root(c)
     add_set_flag(c)

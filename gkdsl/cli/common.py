@@ -68,6 +68,12 @@ def argument_span(message: str, args: Sequence[str], culprit: str | None = None
     argv, so that an argument that is also a substring of another one (`-o o`,
     `gkdsl explain k`) is found where it really is."""
     starts = _argument_starts(args)
+    if message.startswith("the following arguments are required"):
+        end = len("gkdsl ") + sum(len(a) + 1 for a in args) + 1  # where it should have been
+        return Span(COMMAND_LINE, 1, end, 1, end + 1)
+    extras = message.partition("unrecognized arguments: ")[2]
+    if message.startswith("unrecognized arguments: ") and not extras.strip():
+        culprit = max((a for a in args if not a.strip()), key=len, default=None)  # '' or ' '
     if culprit is not None:
         index = max((i for i, a in enumerate(args) if a == culprit), default=None)
         if index is not None:
@@ -87,6 +93,13 @@ def argument_span(message: str, args: Sequence[str], culprit: str | None = None
         if index is not None:
             column = starts[index] + args[index].rfind(fragment)
             return Span(COMMAND_LINE, 1, column, 1, column + len(fragment))
+    flag = re.match(r"argument ([^:\s]+):", message)  # argparse's own messages
+    if culprit is None and flag is not None:
+        names = flag.group(1).split("/")
+        index = max((i for i, a in enumerate(args)
+                     if a in names or a.partition("=")[0] in names), default=None)
+        if index is not None:  # `--stdio=`: "ignored explicit argument ''"
+            return Span(COMMAND_LINE, 1, starts[index], 1, starts[index] + len(args[index]))
     if culprit is None:
         named = [i for i, a in enumerate(args) if a and a in message]
         if named:
@@ -129,6 +142,16 @@ def placed(d: Diagnostic, args: Sequence[str]) -> Diagnostic:
 
 
 # -- flag types -------------------------------------------------------------------
+def file_name(text: str) -> Path:
+    """A file or folder named on the command line: not empty (Path('') is the
+    current folder, which nobody means by an empty argument)."""
+    if not text:
+        raise argparse.ArgumentTypeError("'' is not a file name: the argument is empty")
+    if "\x00" in text:  # only from a caller in-process: argv itself cannot hold NUL
+        raise argparse.ArgumentTypeError(f"'{text}' is not a file name: it holds a NUL")
+    return Path(text)
+
+
 def positive_int(text: str) -> int:
     try:
         value = int(text.replace("_", ""))
@@ -224,7 +247,7 @@ def add_max_states(parser: argparse.ArgumentParser) -> None:
 
 
 def add_import_path(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--import-path", type=Path, action="append", default=[],
+    parser.add_argument("--import-path", type=file_name, action="append", default=[],
                         metavar="DIR", help="a folder imports may also come from (repeatable); "
                         "otherwise only the spec's own folder")
 
@@ -267,7 +290,7 @@ def workers_of(args: argparse.Namespace) -> Workers:
 def add_target_arguments(c: argparse.ArgumentParser) -> None:
     """TARGET, --root, --max-states, --werror, --set and --import-path, as analyze,
     simulate and sweep take."""
-    c.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
+    c.add_argument("target", type=file_name, help="a .gk spec or a PNML file (PIPE or ISO)")
     add_root(c)
     add_max_states(c)
     c.add_argument("--werror", action="store_true", help="treat spec warnings as errors")

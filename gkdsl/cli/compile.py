@@ -14,6 +14,7 @@ from gkdsl.cli.common import (
     add_import_path,
     add_root,
     add_set_flag,
+    file_name,
     inputs_of,
     report_warnings,
     span_of_argument,
@@ -37,7 +38,7 @@ def _formats(text: str) -> tuple[Format, ...]:
 
 def register(sub: SubParsers) -> None:
     c = sub.add_parser("compile", help="compile a .gk spec to PNML (PIPE and ISO) and dot")
-    c.add_argument("spec", type=Path)
+    c.add_argument("spec", type=file_name)
     c.add_argument("-o", "--output", type=Path, default=Path("."), help="output directory")
     add_root(c)
     c.add_argument("--format", type=_formats, default=(Format.PIPE, Format.PNML),

@@ -18,6 +18,7 @@ from gkdsl.cli.common import (
     SubParsers,
     add_set_flag,
     cli_error,
+    file_name,
     report_warnings,
 )
 from gkdsl.net.model import Layer, Net
@@ -28,7 +29,7 @@ LAYERS = (Layer.ENVIRONMENT.value, Layer.EXECUTOR.value, Layer.COORDINATOR.value
 
 def register(sub: SubParsers) -> None:
     d = sub.add_parser("draw", help="draw a spec's net, a layer or a PNML file as SVG")
-    d.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
+    d.add_argument("target", type=file_name, help="a .gk spec or a PNML file (PIPE or ISO)")
     d.add_argument("--root", help="task to build instead of the spec's root")
     d.add_argument("--layer", choices=LAYERS, help="draw this layer's net, not the full net")
     d.add_argument("-o", "--output", type=Path, required=True, help="the SVG file to write")

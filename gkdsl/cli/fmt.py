@@ -5,14 +5,22 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from gkdsl.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK, SubParsers
+from gkdsl.cli.common import (
+    EXIT_BAD_INPUT,
+    EXIT_FAILED,
+    EXIT_OK,
+    SubParsers,
+    argv,
+    file_name,
+    placed,
+)
 from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache, emit
 
 
 def register(sub: SubParsers) -> None:
     f = sub.add_parser("fmt", help="lay specs out canonically (indentation, one declaration "
                        "per line, aligned comments); comments are kept")
-    f.add_argument("files", type=Path, nargs="+", metavar="FILE", help=".gk files to format")
+    f.add_argument("files", type=file_name, nargs="+", metavar="FILE", help=".gk files to format")
     f.add_argument("--check", action="store_true",
                    help="change nothing; name the files that would change and exit 1 if any")
     f.set_defaults(handler=run)
@@ -35,8 +43,8 @@ def run(args: argparse.Namespace, sources: SourceCache) -> int:
             continue
         if formatted != text:
             changed[path] = formatted
-    if problems:
-        emit(problems, sources)
+    if problems:  # a file that cannot be read gets a caret under its argument
+        emit([placed(d, argv()) for d in problems], sources)
         return EXIT_BAD_INPUT
     if args.check:
         for path in changed:

@@ -31,6 +31,7 @@ from gkdsl.cli.common import (
     argv_span,
     bound,
     cli_error,
+    file_name,
     flag_condition,
     inputs_of,
     load_net,
@@ -73,7 +74,7 @@ def register(sub: SubParsers) -> None:
     c = sub.add_parser("learn", help="learn choice weights by Q-learning on the decision MDP "
                        "of a task (GKQ_learning), beside the exact optimum")
     add_set_flag(c)
-    c.add_argument("spec", type=Path, metavar="SPEC", help="a .gk spec with `reward` lines")
+    c.add_argument("spec", type=file_name, metavar="SPEC", help="a .gk spec with `reward` lines")
     add_root(c, "task to learn on (default: the innermost task containing every choice "
              "point, e.g. BallInterception for the goalkeeper)")
     add_import_path(c)

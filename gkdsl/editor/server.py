@@ -9,6 +9,7 @@ only the check lens's state-space exploration runs in a worker thread.
 from __future__ import annotations
 
 import asyncio
+import logging
 import threading
 from pathlib import Path
 from typing import Any
@@ -21,7 +22,7 @@ from gkdsl.editor import checklens, completion, diagnostics, hover, navigation, 
 from gkdsl.editor.convert import cursor, path_to_uri, to_range, uri_to_path
 from gkdsl.editor.workspace import Analysis, Workspace
 from gkdsl.language.format import format_text
-from gkdsl.source.diagnostics import CODES, GkError, explain
+from gkdsl.source.diagnostics import CODES, GkError, explain, visible
 
 DEBOUNCE_SECONDS = 0.15
 STATS_REQUEST = "gkdsl/stats"
@@ -306,5 +307,21 @@ def stats(ls: GkServer, params: Any) -> dict[str, dict[str, int]]:
             "parses": {str(p): n for p, n in ls.specs.parses.items()}}
 
 
+class _OneLine(logging.Formatter):
+    """pygls logs a message it cannot read (bad JSON, an unknown method) with its
+    traceback; an editor's log needs the cause in one line, escaped."""
+
+    def format(self, record: logging.LogRecord) -> str:
+        text = f"gkdsl lsp: {record.getMessage()}"
+        if record.exc_info is not None and record.exc_info[1] is not None:
+            text += f": {type(record.exc_info[1]).__name__}: {record.exc_info[1]}"
+        return visible(text)
+
+
 def serve() -> None:
+    handler = logging.StreamHandler()
+    handler.setFormatter(_OneLine())
+    log = logging.getLogger("pygls")
+    log.addHandler(handler)
+    log.propagate = False
     server.start_io()

@@ -122,6 +122,8 @@ def locate_import(name: str, importer: Path, roots: ImportRoots, span: Span) -> 
     """
     if not name.endswith(".gk"):
         raise error("GK001", f"cannot import '{_shown(name)}': imports name .gk files", span)
+    if "\x00" in name:  # no file name holds NUL; the OS would refuse it with ValueError
+        raise error("GK001", f"cannot import '{_shown(name)}': a file name has no NUL", span)
     candidates = [importer.parent / name, *(folder / name for folder in roots.folders[1:])]
     found = next((c for c in candidates if c.exists()), None)
     if found is None:
