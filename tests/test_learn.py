@@ -288,6 +288,51 @@ def test_goalkeeper_written_spec_compiles(tmp_path: Path) -> None:
     assert check.returncode == original.returncode, check.stdout + check.stderr
 
 
+def _windy_split(folder: Path) -> tuple[Path, Path]:
+    """windy.gk as spec/windy.gk importing "weather.gk" from lib/ (its predicates and
+    events): found only through --import-path lib."""
+    text = (LEARN / "windy.gk").read_text(encoding="utf-8")
+    events = text[text.index("event WindRises"):text.index("action Settle")]
+    (folder / "spec").mkdir()
+    (folder / "lib").mkdir()
+    (folder / "lib" / "weather.gk").write_text("predicate Ready, Windy, Done, Goal\n\n" + events,
+                                               encoding="utf-8")
+    main = text.replace(events, "").replace("predicate Ready, Windy, Done, Goal\n",
+                                            'import "weather.gk"\n')
+    (folder / "spec" / "windy.gk").write_text(main, encoding="utf-8")
+    return folder / "spec" / "windy.gk", folder / "lib"
+
+
+@pytest.mark.parametrize("where", ["out", "lib", "spec"])
+def test_written_spec_with_an_import_from_an_import_path_checks_with_it(tmp_path: Path,
+                                                                         where: str) -> None:
+    """The import resolves from OUT's folder with the same --import-path; when it needs
+    that, the header says so, and without it gkdsl check refuses the import."""
+    spec, lib = _windy_split(tmp_path)
+    (tmp_path / "out").mkdir()
+    out = tmp_path / where / "learned.gk"
+    flags = ("--episodes", "300", "--repeats", "1", "--runs", "0")
+    result = run_gkdsl("learn", "spec/windy.gk", "--import-path", "lib", *flags, "-o",
+                       out.relative_to(tmp_path), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    text = out.read_text(encoding="utf-8")
+    head = text.split("\n\n", 1)[0]
+    checked = run_gkdsl("check", out.relative_to(tmp_path), "--import-path", "lib",
+                        cwd=tmp_path)
+    assert checked.returncode == 0, checked.stderr
+    alone = run_gkdsl("check", out.relative_to(tmp_path), cwd=tmp_path)
+    if where == "lib":  # beside weather.gk: no flag needed, none asked for
+        assert 'import "weather.gk"' in text and "--import-path lib\n" not in head + "\n"
+        assert alone.returncode == 0, alone.stderr
+    else:
+        assert 'import "../lib/weather.gk"' in text
+        assert head.endswith("compile or check it with\n#   --import-path lib")
+        assert alone.returncode == 2 and "error[GK001]: cannot import" in alone.stderr
+    # the same net as the spec's but for the weights
+    assert compile_spec(out, search=(lib,)).net is not None
+    assert spec.read_text(encoding="utf-8").count("import") == 1
+
+
 # -- the goalkeeper ------------------------------------------------------------------
 
 

@@ -14,6 +14,7 @@ row, apart from the state-dependent policy's.
 from __future__ import annotations
 
 import os
+import shlex
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -26,6 +27,7 @@ from gkdsl.analysis.learning.spec import spec_choices
 from gkdsl.language import ast, ir
 from gkdsl.net.model import Net
 from gkdsl.source.diagnostics import error
+from gkdsl.source.files import ImportRoots, locate_import
 
 
 @dataclass(frozen=True)
@@ -124,11 +126,20 @@ def format_weight(value: float) -> str:
     return f"{value:.6g}"
 
 
+def _holds(folder: Path, target: Path) -> bool:
+    return ImportRoots((Path(os.path.realpath(folder)),)).allows(target)
+
+
 def learned_spec_text(path: Path, spec: ir.Spec, modules: Sequence[ast.Module],
                       weights: Mapping[str, Mapping[str, float]], header: Sequence[str],
-                      out: Path) -> str:
+                      out: Path, search: Sequence[Path] = ()) -> str:
     """The spec at ``path`` with the choice weights replaced, a comment header, and its
-    imports made relative to ``out``'s folder, so that the written file compiles."""
+    imports made relative to ``out``'s folder, so that the written file compiles.
+
+    Each import is rewritten to the file it resolved to (beside the spec or in a
+    ``search`` folder, the --import-path, found by the same code as the compiler's).
+    A file outside ``out``'s folder can only be imported through --import-path, so
+    the header then names the folders the written spec needs."""
     text = path.read_text(encoding="utf-8-sig")
     lines = text.split("\n")
     starts = np.cumsum([0] + [len(line) + 1 for line in lines]).tolist()
@@ -151,6 +162,10 @@ def learned_spec_text(path: Path, spec: ir.Spec, modules: Sequence[ast.Module],
                           format_weight(weights[choice.name][opt.name])))
             notes[span.end_line] = f"learned weight (the spec had {opt.weight.value:g})"
     main = next((m for m in modules if Path(m.file).resolve() == here), None)
+    roots = ImportRoots.of(path, search)
+    given = [path.parent if str(path.parent) else Path("."), *search]  # as the user wrote them
+    folder = out.parent.resolve()
+    needed: dict[Path, None] = {}  # --import-path folders the written spec needs, in order
     for item in main.items if main is not None else ():
         if isinstance(item, ast.Import):
             lo = offset(item.span.line, item.span.column)
@@ -159,13 +174,18 @@ def learned_spec_text(path: Path, spec: ir.Spec, modules: Sequence[ast.Module],
             q2 = text.index('"', q1 + 1)
             if q2 > hi:
                 continue
-            target = (path.parent / item.path).resolve()
-            relative = Path(os.path.relpath(target, out.parent.resolve())).as_posix()
-            edits.append((q1 + 1, q2, relative))
+            target = Path(os.path.realpath(locate_import(item.path, path, roots, item.span)))
+            edits.append((q1 + 1, q2, Path(os.path.relpath(target, folder)).as_posix()))
+            if not ImportRoots((folder,)).allows(target):  # the first root that holds it
+                needed[next(g for g in given if _holds(g, target))] = None
     for begin, end, replacement in sorted(edits, reverse=True):
         text = text[:begin] + replacement + text[end:]
     lines = text.split("\n")
     for line, note in notes.items():
         lines[line - 1] = f"{lines[line - 1]}  # {note}"
+    if needed:
+        flags = " ".join(f"--import-path {shlex.quote(str(f))}" for f in needed)
+        header = [*header, "Its imports lie outside its own folder: compile or check it with",
+                  f"  {flags}"]
     head = [f"# {h}" if h else "#" for h in header]
     return "\n".join([*head, "", *lines])

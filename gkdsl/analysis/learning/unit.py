@@ -180,6 +180,7 @@ def learn_unit(unit: Any, settings: Settings, command: str,
                    goal=test, build_seconds=built, workers=workers)
     if out is not None:
         text = learned_spec_text(Path(unit.path), unit.spec, unit.modules,
-                                 report.projection.weights, header_lines(report), out)
+                                 report.projection.weights, header_lines(report), out,
+                                 unit.search)
         report = replace(report, spec_text=text)
     return report
