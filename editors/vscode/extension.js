@@ -12,7 +12,10 @@ function activate(context) {
   const serverOptions = { command, args };
   const clientOptions = {
     documentSelector: [{ scheme: "file", language: "gk" }],
-    initializationOptions: { set: config.get("set", {}), maxStates: config.get("maxStates") },
+    initializationOptions: {
+      set: config.get("set", {}), maxStates: config.get("maxStates"),
+      importPath: config.get("importPath", []),
+    },
     // settings changes reach the server as workspace/didChangeConfiguration
     synchronize: { configurationSection: "gkdsl" },
   };

@@ -39,7 +39,9 @@ class GkServer(LanguageServer):
         self.running: dict[Path, threading.Event] = {}
 
     def settings(self, options: Any) -> None:
-        """`{"set": {"NAME": VALUE}, "maxStates": N}`, bare or under "gkdsl"."""
+        """`{"set": {"NAME": VALUE}, "maxStates": N, "importPath": [DIR, ...]}`, bare or
+        under "gkdsl"; importPath is the CLI's --import-path (the folders imports may
+        also come from besides the spec's own)."""
         if not isinstance(options, dict):
             return
         options = options.get("gkdsl", options)
@@ -50,6 +52,10 @@ class GkServer(LanguageServer):
                 if isinstance(v, int | float | str) and _is_number(v)))
         if isinstance(options.get("maxStates"), int) and options["maxStates"] > 0:
             self.max_states = options["maxStates"]
+        folders = options.get("importPath")
+        if isinstance(folders, list):
+            self.specs.search = tuple(Path(f) for f in folders
+                                      if isinstance(f, str) and f and "\x00" not in f)
 
     def analysis(self, uri: str) -> tuple[Path, Analysis]:
         path = uri_to_path(uri)

@@ -19,7 +19,7 @@ from gkdsl.language.parse import parse_text
 from gkdsl.language.resolve import resolve
 from gkdsl.language.symbols import SymbolTable, symbol_table
 from gkdsl.source.diagnostics import Diagnostic, GkError, SourceCache, error
-from gkdsl.source.files import MAX_SPEC_BYTES, read_capped
+from gkdsl.source.files import MAX_SPEC_BYTES, ImportRoots, locate_import, read_capped
 from gkdsl.source.span import Span
 
 
@@ -65,6 +65,7 @@ class Workspace:
     def __init__(self) -> None:
         self.documents: dict[Path, str] = {}  # open in the editor
         self.constants: tuple[tuple[str, float], ...] = ()  # the settings' --set
+        self.search: tuple[Path, ...] = ()  # the settings' --import-path folders
         self.reads: Counter[Path] = Counter()  # disk reads, by file
         self.parses: Counter[Path] = Counter()
         self._disk: dict[Path, tuple[int, int, str]] = {}  # mtime_ns, size, text
@@ -124,9 +125,9 @@ class Workspace:
         files: dict[Path, FileParse] = {}
         problems: list[Diagnostic] = []
         via: dict[str, Span] = {}
-        self._load(path, files, problems, via, (), None)
+        self._load(path, files, problems, via, (), None, ImportRoots.of(path, self.search))
         order = tuple(files.values())
-        key = (tuple(id(f) for f in order), self.constants)
+        key = (tuple(id(f) for f in order), tuple(problems), self.constants, self.search)
         cached = self._analyses.get(path)
         if cached is not None and cached[0] == key:
             return cached[1]
@@ -141,8 +142,12 @@ class Workspace:
         now = self.analyse(path)
         return now if now.parsed else self._good.get(path, now)
 
+    def _exists(self, path: Path) -> bool:
+        return path in self.documents or path.exists()
+
     def _load(self, path: Path, files: dict[Path, FileParse], problems: list[Diagnostic],
-              via: dict[str, Span], stack: tuple[Path, ...], span: Span | None) -> None:
+              via: dict[str, Span], stack: tuple[Path, ...], span: Span | None,
+              roots: ImportRoots) -> None:
         key = path.resolve()
         if key in stack:
             chain = " -> ".join(p.name for p in (*stack[stack.index(key):], key))
@@ -159,11 +164,15 @@ class Workspace:
         problems.extend(parsed.errors)
         for item in parsed.module.items if parsed.module else ():
             if isinstance(item, ast.Import):
-                target = path.parent / item.path
+                try:  # the CLI's rule, by the CLI's code: nothing outside the roots is read
+                    target = locate_import(item.path, path, roots, item.span, self._exists)
+                except GkError as exc:
+                    problems.extend(exc.diagnostics)
+                    continue
                 if not stack:
                     via.setdefault(str(target), item.span)
                 before = set(files)
-                self._load(target, files, problems, via, (*stack, key), item.span)
+                self._load(target, files, problems, via, (*stack, key), item.span, roots)
                 if not stack:  # everything this import brought in is shown at it
                     for new in set(files) - before:
                         via.setdefault(str(files[new].path), item.span)

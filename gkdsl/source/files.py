@@ -14,7 +14,7 @@ from __future__ import annotations
 import errno
 import os
 import stat
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -113,19 +113,22 @@ class ImportRoots:
         return any(_is_under(real, root) for root in self.folders)
 
 
-def locate_import(name: str, importer: Path, roots: ImportRoots, span: Span) -> Path:
+def locate_import(name: str, importer: Path, roots: ImportRoots, span: Span,
+                  exists: Callable[[Path], bool] = Path.exists) -> Path:
     """The file an `import "name"` in ``importer`` means, or GK001 when it is not allowed.
 
     The name is looked up beside the importer, then in each search folder; the
     file found must be a ``.gk`` file inside one of the roots once symlinks are
     followed, so `../`, absolute paths and links cannot reach the rest of the disk.
+    Nothing is opened here. ``exists`` lets the language server count a document
+    open in the editor but not yet saved as there.
     """
     if not name.endswith(".gk"):
         raise error("GK001", f"cannot import '{_shown(name)}': imports name .gk files", span)
     if "\x00" in name:  # no file name holds NUL; the OS would refuse it with ValueError
         raise error("GK001", f"cannot import '{_shown(name)}': a file name has no NUL", span)
     candidates = [importer.parent / name, *(folder / name for folder in roots.folders[1:])]
-    found = next((c for c in candidates if c.exists()), None)
+    found = next((c for c in candidates if exists(c)), None)
     if found is None:
         # Only say what exists inside the roots; nothing about the rest of the disk.
         inside = next((c for c in candidates if roots.allows(c)), None)
