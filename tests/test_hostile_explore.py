@@ -59,11 +59,42 @@ def test_unbounded_net_with_inhibitors_or_immediates_is_proved(tmp_path: Path, b
     result = run_capped("check", _iso(tmp_path, body), "--semantics", semantics, *limit,
                         timeout=90)
     if unproved:
-        # s is inhibited by p, the growing place: covering is no proof; the limit stops it
+        # s is inhibited by p, the growing place: covering is no proof; the limit stops it,
+        # and says which path would pump and why that proves nothing
         assert_error(result, "GK503", "state-space limit reached")
+        assert ("note: the net may be unbounded: firing [t] adds 1 token(s) to 'p', but it "
+                "changes 'p' (tested by an inhibitor arc), so repeating it is no proof"
+                in result.stderr), result.stderr
     else:
         assert_error(result, "GK505", "the net is unbounded: place 'p'")
     assert_clean(result)
+
+
+def test_limit_hint_names_an_immediate_transitions_input(tmp_path: Path) -> None:
+    """GSPN: the pump t -> p also feeds w, an input of the immediate transition i (which
+    would fire first once x is marked too): covering proves nothing, the hint says why."""
+    body = (_place("c", 1) + _place("p") + _place("w") + _place("x")
+            + f'<transition id="i">{_IMMEDIATE}</transition><transition id="t"/>'
+            + _arc("a", "c", "t") + _arc("b", "t", "c") + _arc("d", "t", "p")
+            + _arc("e", "t", "w") + _arc("f", "w", "i") + _arc("g", "x", "i"))
+    result = run_capped("check", _iso(tmp_path, body), "--max-states", "3000", timeout=90)
+    assert_error(result, "GK503", "state-space limit reached")
+    assert "the net may be unbounded" in result.stderr
+    assert "'w' (an input of an immediate transition)" in result.stderr, result.stderr
+
+
+@pytest.mark.parametrize("inhibited", [False, True])
+def test_limit_without_a_covering_path_has_no_hint(tmp_path: Path, inhibited: bool) -> None:
+    """A bounded ring of 60 tokens (1,891 markings) stopped at 1,000: no marking covers
+    another, so there is nothing to hint at, with or without an inhibitor arc."""
+    extra = _arc("i", "r", "u1", extra=_INHIBITOR) if inhibited else ""
+    body = (_place("p1", 60) + _place("p2") + _place("p3") + _place("r")
+            + '<transition id="u1"/><transition id="u2"/><transition id="u3"/>'
+            + _arc("a", "p1", "u1") + _arc("b", "u1", "p2") + _arc("c", "p2", "u2")
+            + _arc("d", "u2", "p3") + _arc("e", "p3", "u3") + _arc("f", "u3", "p1") + extra)
+    result = run_capped("check", _iso(tmp_path, body), "--max-states", "1000")
+    assert_error(result, "GK503", "state-space limit reached")
+    assert "may be unbounded" not in result.stderr
 
 
 @pytest.mark.parametrize("limit", [10, 50, 200])

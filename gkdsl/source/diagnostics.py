@@ -123,7 +123,10 @@ CODES: dict[str, Code] = {c.code: c for c in (
        "ends are missing, negative markings or weights, or values that are not numbers."),
     _e("GK503", "state-space limit reached",
        "Exploration stopped at --max-states before the reachability graph was complete. "
-       "No verdict is given on a partial graph; raise the limit."),
+       "No verdict is given on a partial graph; raise the limit. A note 'the net may be "
+       "unbounded' names a firing sequence that adds tokens and could repeat, but changes a "
+       "place an inhibitor arc, a capacity or an immediate transition tests, so that is no "
+       "proof: such nets can count, and their boundedness is undecidable in general."),
     _e("GK504", "timeless trap",
        "A cycle of immediate transitions can fire forever without time passing and never "
        "leaves to a tangible marking. Break the loop with a timed step or a condition."),

@@ -30,6 +30,7 @@ from gkdsl.analysis.statespace.packing import (
 from gkdsl.analysis.statespace.timing import select_firings, timing_of
 from gkdsl.analysis.statespace.unbounded import (
     find_pumping,
+    near_pumping_note,
     pumping_error,
     sensitive_places,
 )
@@ -42,6 +43,7 @@ _PROGRESS_SECONDS = 0.25
 _TARGET_PAIRS = 1 << 18  # (state, transition) successors per chunk: enough to amortise numpy
 _MAX_CELLS = 1 << 24  # cap on chunk states * (places + transitions * tests)
 _UNPACK_ROWS = 1 << 14  # rows unpacked at a time: keeps the temporaries in cache
+_HINT_STATES = 4096  # the latest markings searched for a covering path when the limit stops
 
 
 class _Grower:
@@ -215,7 +217,7 @@ class Explorer:
         reps = reps[order]
         found = self.n + reps.size
         if found > self.max_states:
-            raise _limit(self.max_states, found, self.expanded)
+            raise self._limit(found)
         ids = np.arange(self.n, found, dtype=self.index_type)
         number = np.empty(fresh.size, dtype=self.index_type)
         number[reps] = ids
@@ -241,6 +243,27 @@ class Explorer:
         if pair is not None:
             parent, via = self.parent.data[: self.n], self.parent_t.data[: self.n]
             raise pumping_error(self.net, layout, store, parent, via, pair)
+
+    def _limit(self, found: int) -> GkError:
+        """GK503, with a hint when a covering path was found that proves nothing only
+        because it changes a place an inhibitor, a capacity or a priority tests."""
+        limit = _limit(self.max_states, found, self.expanded)
+        if not (self.monotone and self.sensitive.any() and self.n):
+            return limit
+        layout, store = self.kernel.layout, self.store.data
+        pair = None
+        # the first markings (short paths, the clearest hint), else the last ones
+        for lo in dict.fromkeys((1, max(1, self.n - _HINT_STATES))):
+            hi = min(self.n, lo + _HINT_STATES)
+            pair = pair or find_pumping(layout, store, self.parent.data, lo, store[lo:hi], None)
+        if pair is None:
+            return limit
+        parent, via = self.parent.data[: self.n], self.parent_t.data[: self.n]
+        hint = near_pumping_note(self.net, layout, store, parent, via, pair, self.sensitive)
+        if hint is None:
+            return limit
+        (d,) = limit.diagnostics
+        return error(d.code, d.message, d.span, *d.notes, hint)
 
     def _report(self) -> None:
         if self.progress is None:

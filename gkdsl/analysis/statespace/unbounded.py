@@ -118,6 +118,50 @@ def pumping_error(
     return error("GK505", message, span, *notes)
 
 
+def near_pumping_note(
+    net: Net,
+    layout: Layout,
+    store: np.ndarray,
+    parent: np.ndarray,
+    parent_t: np.ndarray,
+    pair: tuple[int, int],
+    sensitive: np.ndarray,
+) -> str | None:
+    """A hint for GK503: ``pair`` covers, but the path between changes a tested place.
+
+    Inhibitor arcs make nets as strong as counter machines, so boundedness is
+    undecidable for them in general: a path that adds tokens and could repeat in a
+    plain net proves nothing once it changes what an inhibitor arc (or a capacity,
+    or the immediate-first rule) tests, since the next round may be disabled.
+    """
+    state, ancestor = pair
+    both = layout.unpack(store[[state, ancestor]]).astype(np.int64)
+    grow = both[0] - both[1]
+    changed = np.flatnonzero((grow != 0) & sensitive)
+    if not changed.size or not (grow > 0).any():
+        return None
+    p = int(np.argmax(grow > 0))
+    prefix = path_from_parents(parent, parent_t, ancestor)
+    loop = path_from_parents(parent, parent_t, state)[len(prefix) :]
+    cycle = _sequence([net.transitions[i].label for i in loop])
+    lead = _sequence([net.transitions[i].label for i in prefix])
+    tested = ", ".join(f"'{net.places[q].label}' ({_tested_by(net, int(q))})"
+                       for q in changed[:3])
+    after = f"after {lead}, " if prefix else ""
+    return (f"the net may be unbounded: {after}firing {cycle} adds {int(grow[p])} token(s) to "
+            f"'{net.places[p].label}', but it changes {tested}, so repeating it is no "
+            "proof (with inhibitor arcs boundedness cannot be decided in general)")
+
+
+def _tested_by(net: Net, place: int) -> str:
+    """What makes a place's count matter to a repeated path."""
+    if net.transitions and bool(net.inhibit[:, place].any()):
+        return "tested by an inhibitor arc"
+    if net.places[place].capacity > 0:
+        return "it has a capacity"
+    return "an input of an immediate transition"
+
+
 def _sequence(labels: list[str]) -> str:
     if not labels:
         return "nothing"
