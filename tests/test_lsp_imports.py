@@ -46,21 +46,27 @@ def _server(folder: Path, options: object = None) -> LspClient:
     return client
 
 
-@pytest.mark.parametrize("name", ["/etc/passwd", "../outside.gk", "link.gk", "/etc/shadow.gk",
-                                  "../lib/shared.gk", "/proc/self/environ.gk"])
-def test_an_import_outside_the_folders_is_refused_as_the_cli_refuses_it(project: Path,
-                                                                        name: str) -> None:
-    spec = project / "main.gk"
-    spec.write_text(f'import "{name}"\n' + _BODY, encoding="utf-8")
-    expected = _cli_messages(spec)
-    assert expected and all(code == "GK001" for code, _, _ in expected), expected
+_REFUSED = ["/etc/passwd", "../outside.gk", "link.gk", "/etc/shadow.gk", "../lib/shared.gk",
+            "/proc/self/environ.gk"]
+
+
+def test_an_import_outside_the_folders_is_refused_as_the_cli_refuses_it(project: Path) -> None:
+    """One spec per refused import, all open in one server."""
+    specs = []
+    for n, name in enumerate(_REFUSED):
+        spec = project / f"main{n}.gk"
+        spec.write_text(f'import "{name}"\n' + _BODY, encoding="utf-8")
+        expected = _cli_messages(spec)
+        assert expected and all(code == "GK001" for code, _, _ in expected), (name, expected)
+        specs.append((spec, expected))
     client = _server(project)
     try:
-        uri = client.open(spec)
-        found = client.diagnostics(uri, lambda ds: bool(ds))
-        got = [(d["code"], d["range"]["start"]["line"] + 1, d["message"]) for d in found]
-        assert got == expected
-        assert "Secret" not in str(found) and "root:" not in str(found)
+        for spec, expected in specs:
+            uri = client.open(spec)
+            found = client.diagnostics(uri, lambda ds: bool(ds))
+            got = [(d["code"], d["range"]["start"]["line"] + 1, d["message"]) for d in found]
+            assert got == expected, spec.read_text(encoding="utf-8")
+            assert "Secret" not in str(found) and "root:" not in str(found)
         reads = client.request("gkdsl/stats", None)["reads"]
         assert not any("outside" in path or "passwd" in path or "shared" in path
                        for path in reads), reads  # never opened, not even to be refused
