@@ -166,12 +166,22 @@ def test_slowly_mixing_large_chain_is_refused_with_the_distance_reached(tmp_path
     assert "^^^^^^^^^^^^^" in result.stderr  # under the measure on the command line
 
 
-def test_slowly_mixing_small_chain_is_still_solved_by_squaring(tmp_path: Path) -> None:
-    path = _iso(tmp_path, _ring(3) + _toggle())  # 40 markings
-    document = _analyze(path, "P(a at 1e300)", "P(a at 1e8)")
-    values = document["conditions"]
-    assert isinstance(values, dict)
-    assert document["beyond_mixing"] == {}
+def test_small_chains_are_squared_and_stop_once_mixed(tmp_path: Path) -> None:
+    """Up to 1,000 markings: scaling and squaring, each squaring doubling the time.
+    The ring (20 markings) mixes fast: 1e300 stops at the first squarings within the
+    bound. With the toggle (a, b swap at rate 1e-9) the rounding of the squarings
+    stays near 1e-8 from the long run, never within 1e-12: then it squares all the way,
+    as before, and claims no bound."""
+    document = _analyze(_iso(tmp_path, _ring(3)), "P(p3 at 1e300)", "P(p3)")
+    values, mixed = document["conditions"], document["beyond_mixing"]
+    assert isinstance(values, dict) and isinstance(mixed, dict)
+    assert mixed["P(p3 at 1e300)"]["error_bound"] <= EPSILON
+    assert mixed["P(p3 at 1e300)"]["reached_at"] < 1e5  # expm itself covers 50,000 steps
+    assert values["P(p3 at 1e300)"] == pytest.approx(values["P(p3)"], abs=1e-15)
+    document = _analyze(_iso(tmp_path, _ring(3) + _toggle()), "P(a at 1e300)", "P(a at 1e8)")
+    values, mixed = document["conditions"], document["beyond_mixing"]
+    assert isinstance(values, dict) and isinstance(mixed, dict)
+    assert "P(a at 1e8)" not in mixed
     assert values["P(a at 1e300)"] == pytest.approx(0.5, abs=1e-9)
     assert values["P(a at 1e8)"] == pytest.approx(0.5 + 0.5 * np.exp(-2 * 1e-9 * 1e8),
                                                   abs=1e-9)

@@ -32,7 +32,7 @@ EPSILON = 1e-12
 # per-step overhead equal to this many nonzeros), about ten seconds at the
 # speed scipy's expm_multiply runs here on chains of 10^3 to 10^4 markings.
 WORK = 4e9
-STEP_OVERHEAD = 8_000
+_STEP_OVERHEAD = 8_000
 
 Advance = Callable[[np.ndarray, float], np.ndarray]
 
@@ -98,4 +98,4 @@ def far_distribution(advance: Advance, current: np.ndarray, now: float, limit: n
 
 def steps_allowed(nonzeros: int) -> float:
     """Uniformisation steps that :data:`WORK` buys on a generator with these nonzeros."""
-    return WORK / (nonzeros + STEP_OVERHEAD)
+    return WORK / (nonzeros + _STEP_OVERHEAD)

@@ -14,9 +14,10 @@ from gkdsl.analysis.graph import Condition
 from gkdsl.analysis.quantitative.ctmc.chain import TangibleChain
 from gkdsl.analysis.quantitative.ctmc.condition import holds
 from gkdsl.analysis.quantitative.ctmc.mixing import (
-    STEP_OVERHEAD,
+    EPSILON,
     Mixed,
     TooSlow,
+    distance,
     far_distribution,
     steps_allowed,
 )
@@ -70,37 +71,28 @@ def distributions(chain: TangibleChain, times: Sequence[float], limit: Limit | N
 
 
 # expm_multiply takes about norm * t steps: P(C at 10**6) of a 3-state chain would
-# not finish in a minute. Past this many, the chain is uniformised by doubling only
-# until it has mixed (mixing.py); a small chain that mixes slowly has its
-# exponential taken whole by scaling and squaring instead (time logarithmic in t).
+# not finish in a minute. Past this many, a small chain's exponential is taken whole
+# by scaling and squaring (time logarithmic in t), a large one is uniformised by
+# doubling; both stop as soon as the chain has mixed (mixing.py).
 _STEPS = 50_000.0
 _DENSE = 1000
-# Squaring costs k products of n^3 multiply-adds; one uniformisation step on n
-# markings costs about as much as 40 * (nonzeros + mixing's per-step overhead)
-# of them here (measured with single-threaded OpenBLAS).
-_PRODUCT_PER_STEP = 40.0
 
 
 def _far(chain: TangibleChain, qt: sp.csc_matrix, current: np.ndarray, now: float, t: float,
          norm: float, limit: Limit | None) -> tuple[np.ndarray, Mixed | None]:
     """The distribution at far time ``t`` from ``current`` at ``now``, with its bound."""
     goal = limit() if limit is not None else _limit(chain)
-    work = steps_allowed(qt.nnz)
-    squarings = _squarings(norm, t - now)
-    dense = current.size <= _DENSE
-    if dense:  # try mixing for at most a quarter of what squaring would cost
-        work = min(work, squarings * current.size ** 3 / _PRODUCT_PER_STEP / 4
-                   / (qt.nnz + STEP_OVERHEAD))
+    if current.size <= _DENSE:
+        return _squared(qt, current, now, t - now, _squarings(norm, t - now), goal)
 
     def advance(v: np.ndarray, dt: float) -> np.ndarray:
         return _uniformised(qt, v, dt)
 
     try:
-        return far_distribution(advance, current, now, goal, t, norm, work)
+        return far_distribution(advance, current, now, goal, t, norm,
+                                steps_allowed(qt.nnz))
     except TooSlow as slow:
-        if not dense:
-            raise slow.diagnostic(t, chain.size) from None
-    return _squared(qt, current, t - now, squarings), None
+        raise slow.diagnostic(t, chain.size) from None
 
 
 def _limit(chain: TangibleChain) -> np.ndarray:
@@ -128,19 +120,27 @@ def _squarings(norm: float, dt: float) -> int:
     return max(0, math.ceil(math.log2(max(norm, 1e-300)) + math.log2(dt) - math.log2(_STEPS)))
 
 
-def _squared(qt: sp.csc_matrix, current: np.ndarray, dt: float, k: int) -> np.ndarray:
+def _squared(qt: sp.csc_matrix, current: np.ndarray, now: float, dt: float, k: int,
+             limit: np.ndarray) -> tuple[np.ndarray, Mixed | None]:
     """P(dt) = P(dt / 2**k) ** (2**k): k squarings of a stochastic matrix, whose
-    entries stay in [0, 1], so even t = 1e300 costs only a thousand products."""
+    entries stay in [0, 1], so even t = 1e300 costs only a thousand products. Each
+    squaring doubles the time reached; once the distribution there is within
+    mixing.EPSILON of the limit, later times are too (mixing.py), and it stops."""
     import scipy.linalg as la
 
+    step = math.ldexp(dt, -k)
     with np.errstate(all="ignore"):
-        p = la.expm(qt.toarray() * math.ldexp(dt, -k))
-        for _ in range(k):
+        p = la.expm(qt.toarray() * step)
+        for j in range(k):
             # kept column-stochastic (it is expm of Q transposed): rounding that
             # grew the sums by 1e-16 per product would compound to inf
             p = np.clip(p @ p, 0.0, None)
             p /= np.maximum(p.sum(axis=0), 1e-300)
-        return _cleaned(np.asarray(p @ current, dtype=float), current)
+            reached = _cleaned(np.asarray(p @ current, dtype=float), current)
+            d = distance(reached, limit)
+            if d <= EPSILON and j + 1 < k:
+                return limit, Mixed(now + math.ldexp(step, j + 1), d)
+        return _cleaned(np.asarray(p @ current, dtype=float), current), None
 
 
 def at_times(chain: TangibleChain, condition: Condition, times: Sequence[float],
