@@ -20,6 +20,7 @@ from gkdsl.cli.common import (
     add_set_flag,
     cli_error,
     compile_target,
+    file_name,
     pnml_refuses,
     report_warnings,
 )
@@ -31,7 +32,7 @@ LAYERS = (Layer.ENVIRONMENT.value, Layer.EXECUTOR.value, Layer.COORDINATOR.value
 
 def register(sub: SubParsers) -> None:
     d = sub.add_parser("draw", help="draw a spec's net, a layer or a PNML file as SVG")
-    d.add_argument("target", type=Path, help="a .gk spec or a PNML file (PIPE or ISO)")
+    d.add_argument("target", type=file_name, help="a .gk spec or a PNML file (PIPE or ISO)")
     d.add_argument("--root", help="task to build instead of the spec's root")
     add_robot(d)
     d.add_argument("--layer", choices=LAYERS, help="draw this layer's net, not the full net")

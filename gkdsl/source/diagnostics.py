@@ -55,7 +55,9 @@ CODES: dict[str, Code] = {c.code: c for c in (
     _e("GK006", "bad measure",
        "A --measure is not one of: P(ever C), P(C), P(C at T), P(C within T), time(ever C), "
        "E(place), X(transition), where C is a condition such as `BallInGoal, not GKHasBall` "
-       "and T a time. Names are predicates, place ids or labels, transition ids or labels."),
+       "and T a time. Names are predicates, place ids or labels, transition ids or labels. "
+       "Also: a time T so far that the chain, too large to square, has not come within "
+       "1e-12 of its long run when the work allowed is spent; ask P(C) instead."),
     _e("GK007", "nested too deeply",
        "Sub-tasks call each other in a chain hundreds deep, deeper than the compiler "
        "expands. Flatten the chain: a task may run several sub-tasks in sequence."),
@@ -121,7 +123,10 @@ CODES: dict[str, Code] = {c.code: c for c in (
        "ends are missing, negative markings or weights, or values that are not numbers."),
     _e("GK503", "state-space limit reached",
        "Exploration stopped at --max-states before the reachability graph was complete. "
-       "No verdict is given on a partial graph; raise the limit."),
+       "No verdict is given on a partial graph; raise the limit. A note 'the net may be "
+       "unbounded' names a firing sequence that adds tokens and could repeat, but changes a "
+       "place an inhibitor arc, a capacity or an immediate transition tests, so that is no "
+       "proof: such nets can count, and their boundedness is undecidable in general."),
     _e("GK504", "timeless trap",
        "A cycle of immediate transitions can fire forever without time passing and never "
        "leaves to a tangible marking. Break the loop with a timed step or a condition."),
