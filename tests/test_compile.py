@@ -278,3 +278,37 @@ def test_a_group_effect_naming_a_member_that_cannot_hold_moves_the_one_that_does
     net = compile_spec(tmp_path / "e.gk").net
     assert net is not None
     assert _arcs(net, "Mv.B") == ({"action.Mv", "A", "NOT_B"}, {"action.Mv", "NOT_A", "B"})
+
+
+# -- hostile names in the written files ---------------------------------------------
+
+HOSTILE = "a<&\"'>\x1b\x00z\x9b"
+
+
+def _hostile_net() -> Net:
+    from gkdsl.net.model import Arc, Origin, Place, Server, Transition
+
+    p = Place("p" + HOSTILE, "label" + HOSTILE, 2, Layer.COORDINATOR, Origin("o" + HOSTILE),
+              (1.5, 2.0), label_offset=(3.0, 4.0))
+    t = Transition("t" + HOSTILE, "t" + HOSTILE, Kind.EXPONENTIAL, 0.25, server=Server.INFINITE,
+                   position=(95.0, 2.0), decision=("c" + HOSTILE, "o'"))
+    arcs = (Arc(p.id, t.id, points=((50.0, 60.0),)), Arc(t.id, p.id, 3, points=((50.0, 90.0),)))
+    return Net("n" + HOSTILE, (p,), (t,), arcs)
+
+
+@pytest.mark.parametrize("fmt", [Format.PIPE, Format.PNML, Format.SVG])
+def test_hostile_names_come_out_well_formed(fmt: Format) -> None:
+    """<&"' are escaped, and a control byte XML forbids is written out as \\xNN."""
+    import xml.etree.ElementTree as ET
+
+    text = render(_hostile_net(), fmt)
+    root = ET.fromstring(text)
+    seen = {el.text for el in root.iter() if el.text} | \
+        {v for el in root.iter() for v in el.attrib.values()}
+    shown = "a<&\"'>\\x1b\\x00z\x9b"
+    assert ("label" + shown in seen) if fmt is not Format.SVG else ("p" + shown in seen)
+    if fmt is Format.PIPE:
+        assert f"#(p{shown})*0.25" in seen  # the infinite server's rate names its place
+    if fmt is Format.PNML:
+        assert "c" + shown in seen and "o'" in seen
+        assert any(v.startswith("o" + "a<&\"'>") for v in seen)  # the origin's text

@@ -25,7 +25,7 @@ from util import ROOT, run_gkdsl
 
 from gkdsl.compile.emit import Format, render
 from gkdsl.compile.layout.engine import layout
-from gkdsl.compile.pipeline import compile_spec
+from gkdsl.compile.pipeline import ANALYSE, compile_spec
 from gkdsl.net.model import Arc, Kind, Net, Place, Transition
 from gkdsl.net.pnml.read import read_pnml
 
@@ -111,6 +111,23 @@ def test_layout_is_a_function_of_the_net() -> None:
     net = compile_spec(ROOT / "specs" / "goalkeeper.gk", "BallInterception").net
     assert net is not None
     assert render(layout(net), Format.PIPE) == render(net, Format.PIPE)
+
+
+def test_layout_changes_only_positions_name_offsets_and_arc_points() -> None:
+    """engine.py makes each node anew with its constructor: no other field may be lost."""
+    from dataclasses import replace
+
+    net = compile_spec(ROOT / "specs" / "team.gk", passes=ANALYSE).net
+    assert net is not None
+    laid = layout(net)
+
+    def bare(n: Place | Transition) -> Place | Transition:
+        return replace(n, position=None, label_offset=(0.0, 0.0))
+
+    assert [bare(n) for n in (*laid.places, *laid.transitions)] == \
+        [bare(n) for n in (*net.places, *net.transitions)]
+    assert [replace(a, points=()) for a in laid.arcs] == [replace(a, points=()) for a in net.arcs]
+    assert all(n.position is not None for n in (*laid.places, *laid.transitions))
 
 
 # small ones: the measures compare every pair of segments

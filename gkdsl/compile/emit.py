@@ -1,4 +1,5 @@
-"""Pass 7: net -> text, through jinja2 templates (one per output format).
+"""Pass 7: net -> text: dot and SVG through jinja2 templates, the two PNML files
+(the large ones) by plain Python in xmltext.py, which escapes each string once.
 
 Output depends only on the net: nodes in net order, numbers in Python's
 shortest round-trip form, no dates or paths of the machine. So output is
@@ -12,11 +13,9 @@ from enum import StrEnum
 from functools import cache
 from typing import TYPE_CHECKING
 
-from markupsafe import Markup  # small, and jinja2's own: the markup filters return it
-
-from gkdsl.compile.svg import centre, picture
-from gkdsl.net.build import safe_id
-from gkdsl.net.model import Arc, Layer, Net, Origin, Place, Server, Transition
+from gkdsl.compile.svg import picture
+from gkdsl.compile.xmltext import iso, legal, num, pipe
+from gkdsl.net.model import Layer, Net, Place, Transition
 
 if TYPE_CHECKING:  # jinja2 is imported when a net is rendered, not when `compile` registers
     from jinja2 import Environment
@@ -34,51 +33,7 @@ class Format(StrEnum):
 
 
 def _num(value: float) -> str:
-    return repr(float(value))
-
-
-def _pipe_rate(t: Transition, net: Net) -> str:
-    """PIPE 5 ignores infiniteServer when it builds the CTMC: write #(P)*rate instead."""
-    if t.server is Server.INFINITE:
-        inputs = [a for a in net.arcs if a.target == t.id and not a.inhibitor]
-        if len(inputs) == 1 and inputs[0].weight == 1:
-            return f"#({inputs[0].source})*{_num(t.rate)}"
-    return _num(t.rate)
-
-
-def _origin(origin: Origin) -> str:
-    from xml.sax.saxutils import escape, quoteattr  # it imports urllib.request: not at start-up
-
-    attrs = ""
-    if origin.span is not None:
-        s = origin.span
-        attrs = (f" file={quoteattr(s.file)} line=\"{s.line}\" column=\"{s.column}\""
-                 f" end_line=\"{s.end_line}\" end_column=\"{s.end_column}\"")
-    return f"<origin{attrs}>{escape(origin.text)}</origin>"
-
-
-def _iso_offset(offset: tuple[float, float]) -> Markup:
-    """ISO PNML's annotation offset; left out at (0, 0), where it says nothing."""
-    if offset == (0.0, 0.0):
-        return Markup("")
-    return Markup(f'<graphics><offset x="{_num(offset[0])}" y="{_num(offset[1])}"/></graphics>')
-
-
-def _arcpath(arc: Arc, net: Net) -> Markup:
-    """PIPE's <arcpath>s: the source's centre, the bend points, the target's centre.
-
-    Numbers only, so nothing to escape; built here, not in the template, because a
-    large net has hundreds of thousands of them."""
-    path = [centre(net, arc.source), *arc.points, centre(net, arc.target)]
-    return Markup("\n".join(
-        f' <arcpath id="{i:03d}" x="{_num(x)}" y="{_num(y)}" curvePoint="false"/>'
-        for i, (x, y) in enumerate(path)))
-
-
-def _iso_points(points: tuple[tuple[float, float], ...]) -> Markup:
-    """An ISO arc's bend points, in order (numbers only: nothing to escape)."""
-    inner = "".join(f'<position x="{_num(x)}" y="{_num(y)}"/>' for x, y in points)
-    return Markup(f"<graphics>{inner}</graphics>")
+    return num(value)
 
 
 def _dotid(text: str) -> str:
@@ -92,18 +47,14 @@ def _env() -> Environment:
     env = Environment(loader=PackageLoader("gkdsl.compile", "templates"), autoescape=False,
                       undefined=StrictUndefined, trim_blocks=True, lstrip_blocks=True,
                       keep_trailing_newline=True)
-    env.filters.update(num=_num, pipe_rate=_pipe_rate, xmlid=safe_id, dotid=_dotid,
-                       dotstr=_dotid)
+    env.filters.update(num=_num, dotid=_dotid, dotstr=_dotid)
     return env
 
 
 @cache
 def _xml_env() -> Environment:
-    """The XML templates escape every value; origins are already markup."""
-    env = _env().overlay(autoescape=True)
-    env.filters["origin"] = lambda o: Markup(_origin(o))
-    env.filters.update(iso_offset=_iso_offset, arcpath=_arcpath, iso_points=_iso_points)
-    return env
+    """The SVG template escapes every value, and writes out what XML forbids."""
+    return _env().overlay(autoescape=True, finalize=legal)
 
 
 def _clusters(net: Net) -> list[tuple[str, list, list]]:  # type: ignore[type-arg]
@@ -124,5 +75,4 @@ def render(net: Net, fmt: Format) -> str:
         return _env().get_template("net.dot.j2").render(net=net, clusters=_clusters(net))
     if fmt is Format.SVG:
         return _xml_env().get_template("svg.j2").render(picture=picture(net))
-    name = "pipe.xml.j2" if fmt is Format.PIPE else "pnml.xml.j2"
-    return _xml_env().get_template(name).render(net=net)
+    return pipe(net) if fmt is Format.PIPE else iso(net)

@@ -63,7 +63,8 @@ def merge(nets: Sequence[Net], name: str) -> Net:
                     problems.append(_clash("transition", t.label, kept_t, t, detail))
             rename[t.id] = kept_t.id
         for arc in net.arcs:
-            fused = replace(arc, source=rename[arc.source], target=rename[arc.target])
+            fused = Arc(rename[arc.source], rename[arc.target], arc.weight, arc.inhibitor,
+                        arc.points)  # not replace(): 20,000 arcs in a large net
             key = (fused.source, fused.target)
             if key in arcs and arcs[key] != fused:
                 problems.append(Diagnostic("GK501", f"cannot merge arc {key[0]} -> {key[1]}: "

@@ -18,63 +18,69 @@ step is linear in the net's size but igraph's sweeps, which are linear per sweep
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from gkdsl.compile.layout.blocks import extent, pieces, shelves
-from gkdsl.compile.layout.geometry import HALF, nodes_of
+from gkdsl.compile.layout.geometry import HALF
 from gkdsl.compile.layout.order import order
 from gkdsl.compile.layout.place import columns, row_top
 from gkdsl.compile.layout.rank import ranks
 from gkdsl.compile.layout.route import label_offset, routes
-from gkdsl.net.model import Arc, Net
+from gkdsl.net.model import Arc, Net, Place, Transition
+
+Point = tuple[float, float]
+Placed = tuple[dict[str, Point], dict[tuple[str, str], tuple[Point, ...]]]
 
 
 def layout(net: Net) -> Net:
     parts = pieces(net)
     if len(parts) == 1:
-        return _block(net)
-    laid = [_block(part) for part in parts]
-    shifts = shelves([extent(part) for part in laid])
-    where: dict[str, tuple[float, float]] = {}
-    bends: dict[tuple[str, str], tuple[tuple[float, float], ...]] = {}
-    for part, (dx, dy) in zip(laid, shifts, strict=True):
-        for n in nodes_of(part):
-            assert n.position is not None
-            where[n.id] = (n.position[0] + dx, n.position[1] + dy)
-        for a in part.arcs:
-            bends[(a.source, a.target)] = tuple((x + dx, y + dy) for x, y in a.points)
+        return _placed(net, *_block(net))
+    laid = [(part, _block(part)) for part in parts]
+    shifts = shelves([extent(_placed(part, *placed)) for part, placed in laid])
+    where: dict[str, Point] = {}
+    bends: dict[tuple[str, str], tuple[Point, ...]] = {}
+    for (_, (at, bent)), (dx, dy) in zip(laid, shifts, strict=True):
+        for n, (x, y) in at.items():
+            where[n] = (x + dx, y + dy)
+        for key, points in bent.items():
+            bends[key] = tuple((x + dx, y + dy) for x, y in points)
+    return _placed(net, where, bends)
+
+
+def _placed(net: Net, where: dict[str, Point],
+            bends: dict[tuple[str, str], tuple[Point, ...]]) -> Net:
+    """The net with its positions, name offsets and arc points, each node made once
+    with its constructor (dataclasses.replace, once per node and piece, took a tenth
+    of a large compile; test_layout checks that no other field is lost)."""
+    if not where:
+        return net
     return net.with_nodes(
-        places=tuple(replace(p, position=where[p.id], label_offset=label_offset(p.id))
-                     for p in net.places),
-        transitions=tuple(replace(t, position=where[t.id], label_offset=label_offset(t.id))
+        places=tuple(Place(id=p.id, label=p.label, initial=p.initial, layer=p.layer,
+                           origin=p.origin, position=where[p.id], capacity=p.capacity,
+                           label_offset=label_offset(p.id)) for p in net.places),
+        transitions=tuple(Transition(id=t.id, label=t.label, kind=t.kind, rate=t.rate,
+                                     priority=t.priority, server=t.server, layer=t.layer,
+                                     origin=t.origin, position=where[t.id],
+                                     decision=t.decision, label_offset=label_offset(t.id))
                           for t in net.transitions),
-        arcs=tuple(replace(a, points=bends[(a.source, a.target)]) for a in net.arcs),
+        arcs=tuple(Arc(a.source, a.target, a.weight, a.inhibitor, bends[(a.source, a.target)])
+                   for a in net.arcs),
     )
 
 
-def _block(net: Net) -> Net:
-    """One connected piece: rows, order, columns, routes."""
+def _block(net: Net) -> Placed:
+    """One connected piece: rows, order, columns, routes; its positions and bends."""
     nodes = [*(p.id for p in net.places), *(t.id for t in net.transitions)]
     if not nodes:
-        return net
+        return {}, {}
     rank, back = ranks(net)
     ordering = order(nodes, rank, [(a.source, a.target) for a in net.arcs], frozenset(back))
     cols = columns(net, rank, ordering)
     paths, pitch = routes(ordering, rank, cols)
-
-    def where(n: str) -> tuple[float, float]:
-        return (cols.node[n] - HALF, row_top(rank[n], pitch))
-
-    def bend(a: Arc) -> Arc:
+    where = {n: (cols.node[n] - HALF, row_top(rank[n], pitch)) for n in nodes}
+    bends: dict[tuple[str, str], tuple[Point, ...]] = {}
+    for a in net.arcs:
         key = (a.source, a.target)
         down = key in ordering.link_of
         path = paths[ordering.link_of[key] if down else ordering.link_of[(a.target, a.source)]]
-        return Arc(a.source, a.target, a.weight, a.inhibitor, path if down else path[::-1])
-
-    return net.with_nodes(
-        places=tuple(replace(p, position=where(p.id), label_offset=label_offset(p.id))
-                     for p in net.places),
-        transitions=tuple(replace(t, position=where(t.id), label_offset=label_offset(t.id))
-                          for t in net.transitions),
-        arcs=tuple(bend(a) for a in net.arcs),
-    )
+        bends[key] = path if down else path[::-1]
+    return where, bends

@@ -46,11 +46,15 @@ def order(nodes: list[str], rank: dict[str, int], arcs: list[tuple[str, str]],
         key = (s, t) if rank[s] < rank[t] else (t, s)
         pairs.setdefault(key, len(pairs))
     edges = [(index[u], index[v]) for u, v in pairs]
-    g = _igraph().Graph(n=len(nodes), edges=edges, directed=True)
-    laid = g.layout_sugiyama(layers=[rank[n] for n in nodes], maxiter=SWEEPS)
-    x = {n: float(laid[index[n]][0]) for n in nodes}
+    # igraph's C core directly: Graph() imports numpy (0.1 s of every compile) only to
+    # ask whether the edges are an array; Graph.layout_sugiyama calls the same method
+    # with these arguments (hgap 1, vgap 1, no weights) and wraps it in a Layout.
+    base = _igraph().GraphBase
+    coords, routing = base._layout_sugiyama(base(len(nodes), edges, True),
+                                           [rank[n] for n in nodes], None, 1, 1, SWEEPS)
+    x = {n: float(coords[index[n]][0]) for n in nodes}
     links = tuple(Link(u, v, _per_row((x[u], rank[u]), route, (x[v], rank[v])))
-                  for (u, v), route in zip(pairs, laid.edge_routing, strict=True))
+                  for (u, v), route in zip(pairs, routing, strict=True))
     return Ordering(x, links, pairs, back)
 
 
