@@ -141,19 +141,19 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.StopGK">
- <graphics><position x="418.0" y="398.0"/></graphics>
+ <graphics><position x="433.0" y="398.0"/></graphics>
  <name><value>action.StopGK</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_GKStopped">
- <graphics><position x="199.0" y="618.0"/></graphics>
+ <graphics><position x="214.0" y="618.0"/></graphics>
  <name><value>predicate.NOT_GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="GKStopped">
- <graphics><position x="88.0" y="618.0"/></graphics>
+ <graphics><position x="103.0" y="618.0"/></graphics>
  <name><value>predicate.GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -702,28 +702,28 @@
  <arcpath id="003" x="373.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.StopGK to StopGK.GKStopped" source="action.StopGK" target="StopGK.GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="433.0" y="413.0" curvePoint="false"/>
- <arcpath id="001" x="433.0" y="444.0" curvePoint="false"/>
+ <arcpath id="000" x="448.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="448.0" y="444.0" curvePoint="false"/>
  <arcpath id="002" x="83.0" y="500.0" curvePoint="false"/>
  <arcpath id="003" x="83.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_GKStopped to StopGK.GKStopped" source="NOT_GKStopped" target="StopGK.GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="214.0" y="633.0" curvePoint="false"/>
- <arcpath id="001" x="214.0" y="610.0" curvePoint="false"/>
+ <arcpath id="000" x="229.0" y="633.0" curvePoint="false"/>
+ <arcpath id="001" x="229.0" y="610.0" curvePoint="false"/>
  <arcpath id="002" x="86.0" y="554.0" curvePoint="false"/>
  <arcpath id="003" x="83.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="StopGK.GKStopped to action.StopGK" source="StopGK.GKStopped" target="action.StopGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="523.0" curvePoint="false"/>
  <arcpath id="001" x="83.0" y="500.0" curvePoint="false"/>
- <arcpath id="002" x="433.0" y="444.0" curvePoint="false"/>
- <arcpath id="003" x="433.0" y="413.0" curvePoint="false"/>
+ <arcpath id="002" x="448.0" y="444.0" curvePoint="false"/>
+ <arcpath id="003" x="448.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="StopGK.GKStopped to GKStopped" source="StopGK.GKStopped" target="GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="523.0" curvePoint="false"/>
  <arcpath id="001" x="80.0" y="554.0" curvePoint="false"/>
- <arcpath id="002" x="103.0" y="610.0" curvePoint="false"/>
- <arcpath id="003" x="103.0" y="633.0" curvePoint="false"/>
+ <arcpath id="002" x="118.0" y="610.0" curvePoint="false"/>
+ <arcpath id="003" x="118.0" y="633.0" curvePoint="false"/>
 </arc>
 </net>
 </pnml>

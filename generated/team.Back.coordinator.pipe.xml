@@ -9,7 +9,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.DefenderTask.begin">
- <graphics><position x="1128.0" y="178.0"/></graphics>
+ <graphics><position x="1203.0" y="178.0"/></graphics>
  <name><value>Back.DefenderTask.begin</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -21,7 +21,7 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.DefHasBall">
- <graphics><position x="348.0" y="948.0"/></graphics>
+ <graphics><position x="3363.0" y="948.0"/></graphics>
  <name><value>predicate.Back.DefHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -33,97 +33,97 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.PlayTheBall.begin">
- <graphics><position x="1829.0" y="728.0"/></graphics>
+ <graphics><position x="1558.0" y="728.0"/></graphics>
  <name><value>Back.PlayTheBall.begin</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.PlayTheBall.end">
- <graphics><position x="1128.0" y="2598.0"/></graphics>
+ <graphics><position x="1203.0" y="2598.0"/></graphics>
  <name><value>Back.PlayTheBall.end</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.PlayTheBall.PassOrClear.PassBack.taken">
- <graphics><position x="1434.0" y="1058.0"/></graphics>
+ <graphics><position x="1398.0" y="1058.0"/></graphics>
  <name><value>Back.PlayTheBall.PassOrClear.PassBack.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Back.PassBackToKeeper">
- <graphics><position x="1377.0" y="1388.0"/></graphics>
+ <graphics><position x="1347.0" y="1388.0"/></graphics>
  <name><value>action.Back.PassBackToKeeper</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.PlayTheBall.PassBackToKeeper.running">
- <graphics><position x="1631.0" y="1388.0"/></graphics>
+ <graphics><position x="1601.0" y="1388.0"/></graphics>
  <name><value>Back.PlayTheBall.PassBackToKeeper.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_Back.DefHasBall">
- <graphics><position x="501.0" y="948.0"/></graphics>
+ <graphics><position x="873.0" y="948.0"/></graphics>
  <name><value>predicate.NOT_Back.DefHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.PlayTheBall.PassOrClear.Clear.taken">
- <graphics><position x="1086.0" y="1058.0"/></graphics>
+ <graphics><position x="943.0" y="1058.0"/></graphics>
  <name><value>Back.PlayTheBall.PassOrClear.Clear.taken</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.PlayTheBall.after.ClearBallUpfield">
- <graphics><position x="984.0" y="1718.0"/></graphics>
+ <graphics><position x="908.0" y="1718.0"/></graphics>
  <name><value>Back.PlayTheBall.after.ClearBallUpfield</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Back.ClearBallUpfield">
- <graphics><position x="788.0" y="1388.0"/></graphics>
+ <graphics><position x="758.0" y="1388.0"/></graphics>
  <name><value>action.Back.ClearBallUpfield</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.PlayTheBall.ClearBallUpfield.running">
- <graphics><position x="1032.0" y="1388.0"/></graphics>
+ <graphics><position x="1002.0" y="1388.0"/></graphics>
  <name><value>Back.PlayTheBall.ClearBallUpfield.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInOffGoal">
- <graphics><position x="688.0" y="1608.0"/></graphics>
+ <graphics><position x="643.0" y="1608.0"/></graphics>
  <name><value>predicate.BallInOffGoal</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="task.Back.ReleaseBall">
- <graphics><position x="1090.0" y="1938.0"/></graphics>
+ <graphics><position x="3088.0" y="1938.0"/></graphics>
  <name><value>task.Back.ReleaseBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.ReleaseBall.begin">
- <graphics><position x="888.0" y="1938.0"/></graphics>
+ <graphics><position x="2886.0" y="1938.0"/></graphics>
  <name><value>Back.ReleaseBall.begin</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.ReleaseBall.end">
- <graphics><position x="708.0" y="2378.0"/></graphics>
+ <graphics><position x="2811.0" y="2378.0"/></graphics>
  <name><value>Back.ReleaseBall.end</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Back.LetBallGo">
- <graphics><position x="908.0" y="2158.0"/></graphics>
+ <graphics><position x="2977.0" y="2158.0"/></graphics>
  <name><value>action.Back.LetBallGo</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.ReleaseBall.LetBallGo.running">
- <graphics><position x="348.0" y="2158.0"/></graphics>
+ <graphics><position x="2691.0" y="2158.0"/></graphics>
  <name><value>Back.ReleaseBall.LetBallGo.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -141,13 +141,13 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Back.GetOpen">
- <graphics><position x="1648.0" y="728.0"/></graphics>
+ <graphics><position x="1377.0" y="728.0"/></graphics>
  <name><value>action.Back.GetOpen</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.DefenderTask.GetOpen.running">
- <graphics><position x="1369.0" y="728.0"/></graphics>
+ <graphics><position x="1098.0" y="728.0"/></graphics>
  <name><value>Back.DefenderTask.GetOpen.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -165,73 +165,73 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="BallInPenaltyArea">
- <graphics><position x="1528.0" y="398.0"/></graphics>
+ <graphics><position x="1483.0" y="398.0"/></graphics>
  <name><value>predicate.BallInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="task.Back.Engage">
- <graphics><position x="1169.0" y="728.0"/></graphics>
+ <graphics><position x="3818.0" y="728.0"/></graphics>
  <name><value>task.Back.Engage</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.Engage.begin">
- <graphics><position x="528.0" y="728.0"/></graphics>
+ <graphics><position x="3528.0" y="728.0"/></graphics>
  <name><value>Back.Engage.begin</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.Engage.end">
- <graphics><position x="688.0" y="1938.0"/></graphics>
+ <graphics><position x="3748.0" y="1938.0"/></graphics>
  <name><value>Back.Engage.end</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.Engage.after.MarkAttacker">
- <graphics><position x="448.0" y="1388.0"/></graphics>
+ <graphics><position x="3448.0" y="1388.0"/></graphics>
  <name><value>Back.Engage.after.MarkAttacker</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Back.MarkAttacker">
- <graphics><position x="588.0" y="1058.0"/></graphics>
+ <graphics><position x="3573.0" y="1058.0"/></graphics>
  <name><value>action.Back.MarkAttacker</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.Engage.MarkAttacker.running">
- <graphics><position x="804.0" y="1058.0"/></graphics>
+ <graphics><position x="3789.0" y="1058.0"/></graphics>
  <name><value>Back.Engage.MarkAttacker.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.DefMarking">
- <graphics><position x="688.0" y="1278.0"/></graphics>
+ <graphics><position x="3748.0" y="1278.0"/></graphics>
  <name><value>predicate.Back.DefMarking</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_BallInPenaltyArea">
- <graphics><position x="1695.0" y="398.0"/></graphics>
+ <graphics><position x="1650.0" y="398.0"/></graphics>
  <name><value>predicate.NOT_BallInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Back.TackleAttacker">
- <graphics><position x="734.0" y="1718.0"/></graphics>
+ <graphics><position x="3818.0" y="1718.0"/></graphics>
  <name><value>action.Back.TackleAttacker</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.Engage.TackleAttacker.running">
- <graphics><position x="448.0" y="1718.0"/></graphics>
+ <graphics><position x="3448.0" y="1718.0"/></graphics>
  <name><value>Back.Engage.TackleAttacker.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_Back.DefMarking">
- <graphics><position x="841.0" y="1278.0"/></graphics>
+ <graphics><position x="3901.0" y="1278.0"/></graphics>
  <name><value>predicate.NOT_Back.DefMarking</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -243,19 +243,19 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Back.HoldZone">
- <graphics><position x="981.0" y="728.0"/></graphics>
+ <graphics><position x="839.0" y="728.0"/></graphics>
  <name><value>action.Back.HoldZone</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Back.DefenderTask.HoldZone.running">
- <graphics><position x="695.0" y="728.0"/></graphics>
+ <graphics><position x="553.0" y="728.0"/></graphics>
  <name><value>Back.DefenderTask.HoldZone.running</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <transition id="Back.DefenderTask.when.DefHasBall">
- <graphics><position x="188.0" y="288.0"/></graphics>
+ <graphics><position x="218.0" y="288.0"/></graphics>
  <name><value>Back.DefenderTask.when.DefHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -273,7 +273,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.PassOrClear.PassBack">
- <graphics><position x="1592.0" y="838.0"/></graphics>
+ <graphics><position x="1607.0" y="838.0"/></graphics>
  <name><value>Back.PlayTheBall.PassOrClear.PassBack</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -282,7 +282,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.start.PassBackToKeeper">
- <graphics><position x="1308.0" y="1168.0"/></graphics>
+ <graphics><position x="1398.0" y="1168.0"/></graphics>
  <name><value>Back.PlayTheBall.start.PassBackToKeeper</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -291,7 +291,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.stop.PassBackToKeeper">
- <graphics><position x="1460.0" y="1498.0"/></graphics>
+ <graphics><position x="1435.0" y="1498.0"/></graphics>
  <name><value>Back.PlayTheBall.stop.PassBackToKeeper</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -300,7 +300,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.PassOrClear.Clear">
- <graphics><position x="1048.0" y="838.0"/></graphics>
+ <graphics><position x="1063.0" y="838.0"/></graphics>
  <name><value>Back.PlayTheBall.PassOrClear.Clear</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>0.5</value></rate>
@@ -309,7 +309,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.start.ClearBallUpfield">
- <graphics><position x="954.0" y="1168.0"/></graphics>
+ <graphics><position x="943.0" y="1168.0"/></graphics>
  <name><value>Back.PlayTheBall.start.ClearBallUpfield</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -318,7 +318,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.stop.ClearBallUpfield">
- <graphics><position x="808.0" y="1498.0"/></graphics>
+ <graphics><position x="793.0" y="1498.0"/></graphics>
  <name><value>Back.PlayTheBall.stop.ClearBallUpfield</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -327,7 +327,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.stop.ClearBallUpfield_2">
- <graphics><position x="1132.0" y="1498.0"/></graphics>
+ <graphics><position x="1107.0" y="1498.0"/></graphics>
  <name><value>Back.PlayTheBall.stop.ClearBallUpfield#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -336,7 +336,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.call.ReleaseBall">
- <graphics><position x="1222.0" y="1828.0"/></graphics>
+ <graphics><position x="908.0" y="1828.0"/></graphics>
  <name><value>Back.PlayTheBall.call.ReleaseBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -345,7 +345,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.ReleaseBall.start.LetBallGo">
- <graphics><position x="962.0" y="2048.0"/></graphics>
+ <graphics><position x="2886.0" y="2048.0"/></graphics>
  <name><value>Back.ReleaseBall.start.LetBallGo</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -354,7 +354,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.ReleaseBall.stop.LetBallGo">
- <graphics><position x="708.0" y="2268.0"/></graphics>
+ <graphics><position x="2811.0" y="2268.0"/></graphics>
  <name><value>Back.ReleaseBall.stop.LetBallGo</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -363,7 +363,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.ReleaseBall.finish">
- <graphics><position x="888.0" y="2488.0"/></graphics>
+ <graphics><position x="2886.0" y="2488.0"/></graphics>
  <name><value>Back.ReleaseBall.finish</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -372,7 +372,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.PlayTheBall.finish">
- <graphics><position x="1148.0" y="2708.0"/></graphics>
+ <graphics><position x="1238.0" y="2708.0"/></graphics>
  <name><value>Back.PlayTheBall.finish</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -381,7 +381,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall">
- <graphics><position x="1316.0" y="288.0"/></graphics>
+ <graphics><position x="1286.0" y="288.0"/></graphics>
  <name><value>Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -390,7 +390,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.start.GetOpen">
- <graphics><position x="1317.0" y="618.0"/></graphics>
+ <graphics><position x="1348.0" y="618.0"/></graphics>
  <name><value>Back.DefenderTask.start.GetOpen</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -399,7 +399,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.stop.GetOpen">
- <graphics><position x="1334.0" y="838.0"/></graphics>
+ <graphics><position x="1349.0" y="838.0"/></graphics>
  <name><value>Back.DefenderTask.stop.GetOpen</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -408,7 +408,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea">
- <graphics><position x="1742.0" y="288.0"/></graphics>
+ <graphics><position x="1712.0" y="288.0"/></graphics>
  <name><value>Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -426,7 +426,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.Engage.start.MarkAttacker">
- <graphics><position x="746.0" y="838.0"/></graphics>
+ <graphics><position x="3608.0" y="838.0"/></graphics>
  <name><value>Back.Engage.start.MarkAttacker</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -435,7 +435,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.Engage.stop.MarkAttacker">
- <graphics><position x="693.0" y="1168.0"/></graphics>
+ <graphics><position x="3678.0" y="1168.0"/></graphics>
  <name><value>Back.Engage.stop.MarkAttacker</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -444,7 +444,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.Engage.stop.MarkAttacker_2">
- <graphics><position x="428.0" y="1168.0"/></graphics>
+ <graphics><position x="3413.0" y="1168.0"/></graphics>
  <name><value>Back.Engage.stop.MarkAttacker#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -453,7 +453,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.Engage.start.TackleAttacker">
- <graphics><position x="448.0" y="1498.0"/></graphics>
+ <graphics><position x="3448.0" y="1498.0"/></graphics>
  <name><value>Back.Engage.start.TackleAttacker</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -462,7 +462,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.Engage.stop.TackleAttacker">
- <graphics><position x="668.0" y="1828.0"/></graphics>
+ <graphics><position x="3713.0" y="1828.0"/></graphics>
  <name><value>Back.Engage.stop.TackleAttacker</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -471,7 +471,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.Engage.stop.TackleAttacker_2">
- <graphics><position x="933.0" y="1828.0"/></graphics>
+ <graphics><position x="3978.0" y="1828.0"/></graphics>
  <name><value>Back.Engage.stop.TackleAttacker#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -480,7 +480,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.Engage.finish">
- <graphics><position x="788.0" y="2048.0"/></graphics>
+ <graphics><position x="3893.0" y="2048.0"/></graphics>
  <name><value>Back.Engage.finish</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -489,7 +489,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea">
- <graphics><position x="708.0" y="288.0"/></graphics>
+ <graphics><position x="678.0" y="288.0"/></graphics>
  <name><value>Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -507,7 +507,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.stop.HoldZone">
- <graphics><position x="1899.0" y="838.0"/></graphics>
+ <graphics><position x="1914.0" y="838.0"/></graphics>
  <name><value>Back.DefenderTask.stop.HoldZone</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -516,7 +516,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.stop.HoldZone_2">
- <graphics><position x="168.0" y="838.0"/></graphics>
+ <graphics><position x="183.0" y="838.0"/></graphics>
  <name><value>Back.DefenderTask.stop.HoldZone#2</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -525,7 +525,7 @@
  <priority><value>1</value></priority>
 </transition>
 <transition id="Back.DefenderTask.stop.HoldZone_3">
- <graphics><position x="447.0" y="838.0"/></graphics>
+ <graphics><position x="462.0" y="838.0"/></graphics>
  <name><value>Back.DefenderTask.stop.HoldZone#3</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <orientation><value>0</value></orientation>
  <rate><value>1.0</value></rate>
@@ -534,16 +534,16 @@
  <priority><value>1</value></priority>
 </transition>
 <arc id="Back.DefenderTask.begin to Back.DefenderTask.when.DefHasBall" source="Back.DefenderTask.begin" target="Back.DefenderTask.when.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1143.0" y="193.0" curvePoint="false"/>
- <arcpath id="001" x="1131.0" y="224.0" curvePoint="false"/>
- <arcpath id="002" x="203.0" y="280.0" curvePoint="false"/>
- <arcpath id="003" x="203.0" y="303.0" curvePoint="false"/>
+ <arcpath id="000" x="1218.0" y="193.0" curvePoint="false"/>
+ <arcpath id="001" x="1206.0" y="224.0" curvePoint="false"/>
+ <arcpath id="002" x="233.0" y="280.0" curvePoint="false"/>
+ <arcpath id="003" x="233.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefHasBall to Back.DefenderTask.when.DefHasBall" source="Back.DefHasBall" target="Back.DefenderTask.when.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="363.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="366.0" y="940.0" curvePoint="false"/>
- <arcpath id="002" x="723.0" y="884.0" curvePoint="false"/>
- <arcpath id="003" x="723.0" y="830.0" curvePoint="false"/>
+ <arcpath id="000" x="3378.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="3381.0" y="940.0" curvePoint="false"/>
+ <arcpath id="002" x="738.0" y="884.0" curvePoint="false"/>
+ <arcpath id="003" x="738.0" y="830.0" curvePoint="false"/>
  <arcpath id="004" x="310.0" y="774.0" curvePoint="false"/>
  <arcpath id="005" x="310.0" y="720.0" curvePoint="false"/>
  <arcpath id="006" x="145.0" y="664.0" curvePoint="false"/>
@@ -552,20 +552,20 @@
  <arcpath id="009" x="145.0" y="500.0" curvePoint="false"/>
  <arcpath id="010" x="413.0" y="444.0" curvePoint="false"/>
  <arcpath id="011" x="413.0" y="390.0" curvePoint="false"/>
- <arcpath id="012" x="200.0" y="334.0" curvePoint="false"/>
- <arcpath id="013" x="203.0" y="303.0" curvePoint="false"/>
+ <arcpath id="012" x="230.0" y="334.0" curvePoint="false"/>
+ <arcpath id="013" x="233.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.DefHasBall to Back.DefenderTask.when.DefHasBall.held" source="Back.DefenderTask.when.DefHasBall" target="Back.DefenderTask.when.DefHasBall.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="203.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="206.0" y="334.0" curvePoint="false"/>
- <arcpath id="002" x="745.0" y="390.0" curvePoint="false"/>
- <arcpath id="003" x="745.0" y="444.0" curvePoint="false"/>
+ <arcpath id="000" x="233.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="236.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="715.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="715.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="1741.0" y="500.0" curvePoint="false"/>
  <arcpath id="005" x="1741.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.DefHasBall to Back.DefHasBall" source="Back.DefenderTask.when.DefHasBall" target="Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="203.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="200.0" y="334.0" curvePoint="false"/>
+ <arcpath id="000" x="233.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="230.0" y="334.0" curvePoint="false"/>
  <arcpath id="002" x="413.0" y="390.0" curvePoint="false"/>
  <arcpath id="003" x="413.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="145.0" y="500.0" curvePoint="false"/>
@@ -574,10 +574,10 @@
  <arcpath id="007" x="145.0" y="664.0" curvePoint="false"/>
  <arcpath id="008" x="310.0" y="720.0" curvePoint="false"/>
  <arcpath id="009" x="310.0" y="774.0" curvePoint="false"/>
- <arcpath id="010" x="723.0" y="830.0" curvePoint="false"/>
- <arcpath id="011" x="723.0" y="884.0" curvePoint="false"/>
- <arcpath id="012" x="366.0" y="940.0" curvePoint="false"/>
- <arcpath id="013" x="363.0" y="963.0" curvePoint="false"/>
+ <arcpath id="010" x="738.0" y="830.0" curvePoint="false"/>
+ <arcpath id="011" x="738.0" y="884.0" curvePoint="false"/>
+ <arcpath id="012" x="3381.0" y="940.0" curvePoint="false"/>
+ <arcpath id="013" x="3378.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.DefHasBall.held to Back.DefenderTask.call.PlayTheBall" source="Back.DefenderTask.when.DefHasBall.held" target="Back.DefenderTask.call.PlayTheBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1741.0" y="523.0" curvePoint="false"/>
@@ -594,284 +594,276 @@
 <arc id="Back.DefenderTask.call.PlayTheBall to Back.PlayTheBall.begin" source="Back.DefenderTask.call.PlayTheBall" target="Back.PlayTheBall.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1006.0" y="633.0" curvePoint="false"/>
  <arcpath id="001" x="1009.0" y="664.0" curvePoint="false"/>
- <arcpath id="002" x="1844.0" y="720.0" curvePoint="false"/>
- <arcpath id="003" x="1844.0" y="743.0" curvePoint="false"/>
+ <arcpath id="002" x="1573.0" y="720.0" curvePoint="false"/>
+ <arcpath id="003" x="1573.0" y="743.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.begin to Back.PlayTheBall.PassOrClear.PassBack" source="Back.PlayTheBall.begin" target="Back.PlayTheBall.PassOrClear.PassBack"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1844.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="1847.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="1607.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="1607.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="1573.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="1576.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="1622.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="1622.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.PassOrClear.PassBack to Back.PlayTheBall.PassOrClear.PassBack.taken" source="Back.PlayTheBall.PassOrClear.PassBack" target="Back.PlayTheBall.PassOrClear.PassBack.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1607.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="1607.0" y="884.0" curvePoint="false"/>
- <arcpath id="002" x="1305.0" y="940.0" curvePoint="false"/>
- <arcpath id="003" x="1305.0" y="994.0" curvePoint="false"/>
- <arcpath id="004" x="1449.0" y="1050.0" curvePoint="false"/>
- <arcpath id="005" x="1449.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="000" x="1622.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="1622.0" y="884.0" curvePoint="false"/>
+ <arcpath id="002" x="1395.0" y="940.0" curvePoint="false"/>
+ <arcpath id="003" x="1395.0" y="994.0" curvePoint="false"/>
+ <arcpath id="004" x="1413.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="005" x="1413.0" y="1073.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.PassOrClear.PassBack.taken to Back.PlayTheBall.start.PassBackToKeeper" source="Back.PlayTheBall.PassOrClear.PassBack.taken" target="Back.PlayTheBall.start.PassBackToKeeper"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1449.0" y="1073.0" curvePoint="false"/>
- <arcpath id="001" x="1449.0" y="1104.0" curvePoint="false"/>
- <arcpath id="002" x="1323.0" y="1160.0" curvePoint="false"/>
- <arcpath id="003" x="1323.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="000" x="1413.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="001" x="1413.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="002" x="1413.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="003" x="1413.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.start.PassBackToKeeper to action.Back.PassBackToKeeper" source="Back.PlayTheBall.start.PassBackToKeeper" target="action.Back.PassBackToKeeper"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1323.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="1320.0" y="1214.0" curvePoint="false"/>
- <arcpath id="002" x="1125.0" y="1270.0" curvePoint="false"/>
- <arcpath id="003" x="1125.0" y="1324.0" curvePoint="false"/>
- <arcpath id="004" x="1392.0" y="1380.0" curvePoint="false"/>
- <arcpath id="005" x="1392.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="000" x="1413.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="1410.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="002" x="1200.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="003" x="1200.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="004" x="1362.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="005" x="1362.0" y="1403.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.start.PassBackToKeeper to Back.PlayTheBall.PassBackToKeeper.running" source="Back.PlayTheBall.start.PassBackToKeeper" target="Back.PlayTheBall.PassBackToKeeper.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1323.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="1326.0" y="1214.0" curvePoint="false"/>
- <arcpath id="002" x="1305.0" y="1270.0" curvePoint="false"/>
- <arcpath id="003" x="1305.0" y="1324.0" curvePoint="false"/>
- <arcpath id="004" x="1646.0" y="1380.0" curvePoint="false"/>
- <arcpath id="005" x="1646.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="000" x="1413.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="1416.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="002" x="1395.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="003" x="1395.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="004" x="1616.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="005" x="1616.0" y="1403.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.PassBackToKeeper to Back.PlayTheBall.stop.PassBackToKeeper" source="action.Back.PassBackToKeeper" target="Back.PlayTheBall.stop.PassBackToKeeper"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1392.0" y="1403.0" curvePoint="false"/>
- <arcpath id="001" x="1392.0" y="1434.0" curvePoint="false"/>
- <arcpath id="002" x="1469.0" y="1490.0" curvePoint="false"/>
- <arcpath id="003" x="1475.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="1362.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="001" x="1362.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="002" x="1444.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="003" x="1450.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.PassBackToKeeper.running to Back.PlayTheBall.stop.PassBackToKeeper" source="Back.PlayTheBall.PassBackToKeeper.running" target="Back.PlayTheBall.stop.PassBackToKeeper"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1646.0" y="1403.0" curvePoint="false"/>
- <arcpath id="001" x="1646.0" y="1434.0" curvePoint="false"/>
- <arcpath id="002" x="1481.0" y="1490.0" curvePoint="false"/>
- <arcpath id="003" x="1475.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="1616.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="001" x="1616.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="002" x="1456.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="003" x="1450.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Back.DefHasBall to Back.PlayTheBall.stop.PassBackToKeeper" source="NOT_Back.DefHasBall" target="Back.PlayTheBall.stop.PassBackToKeeper"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="516.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="522.0" y="994.0" curvePoint="false"/>
- <arcpath id="002" x="522.0" y="1002.0" curvePoint="false"/>
- <arcpath id="003" x="1421.0" y="1002.0" curvePoint="false"/>
- <arcpath id="004" x="1421.0" y="1050.0" curvePoint="false"/>
- <arcpath id="005" x="1421.0" y="1104.0" curvePoint="false"/>
- <arcpath id="006" x="1282.0" y="1160.0" curvePoint="false"/>
- <arcpath id="007" x="1282.0" y="1214.0" curvePoint="false"/>
- <arcpath id="008" x="1165.0" y="1270.0" curvePoint="false"/>
- <arcpath id="009" x="1165.0" y="1324.0" curvePoint="false"/>
- <arcpath id="010" x="1618.0" y="1380.0" curvePoint="false"/>
- <arcpath id="011" x="1618.0" y="1434.0" curvePoint="false"/>
- <arcpath id="012" x="1475.0" y="1490.0" curvePoint="false"/>
- <arcpath id="013" x="1475.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="888.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="894.0" y="994.0" curvePoint="false"/>
+ <arcpath id="002" x="1278.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="003" x="1278.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="004" x="1271.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="005" x="1271.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="006" x="1270.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="007" x="1270.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="008" x="1588.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="009" x="1588.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="010" x="1450.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="011" x="1450.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.stop.PassBackToKeeper to Back.PlayTheBall.end" source="Back.PlayTheBall.stop.PassBackToKeeper" target="Back.PlayTheBall.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1475.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="1475.0" y="1544.0" curvePoint="false"/>
- <arcpath id="002" x="1165.0" y="1600.0" curvePoint="false"/>
- <arcpath id="003" x="1165.0" y="1654.0" curvePoint="false"/>
- <arcpath id="004" x="1302.0" y="1710.0" curvePoint="false"/>
- <arcpath id="005" x="1302.0" y="1764.0" curvePoint="false"/>
- <arcpath id="006" x="1498.0" y="1820.0" curvePoint="false"/>
- <arcpath id="007" x="1498.0" y="1874.0" curvePoint="false"/>
- <arcpath id="008" x="1282.0" y="1930.0" curvePoint="false"/>
- <arcpath id="009" x="1282.0" y="1984.0" curvePoint="false"/>
- <arcpath id="010" x="1241.0" y="2040.0" curvePoint="false"/>
- <arcpath id="011" x="1241.0" y="2094.0" curvePoint="false"/>
- <arcpath id="012" x="1165.0" y="2150.0" curvePoint="false"/>
- <arcpath id="013" x="1165.0" y="2204.0" curvePoint="false"/>
- <arcpath id="014" x="1165.0" y="2260.0" curvePoint="false"/>
- <arcpath id="015" x="1165.0" y="2314.0" curvePoint="false"/>
- <arcpath id="016" x="1165.0" y="2370.0" curvePoint="false"/>
- <arcpath id="017" x="1165.0" y="2424.0" curvePoint="false"/>
- <arcpath id="018" x="1165.0" y="2480.0" curvePoint="false"/>
- <arcpath id="019" x="1165.0" y="2534.0" curvePoint="false"/>
- <arcpath id="020" x="1146.0" y="2590.0" curvePoint="false"/>
- <arcpath id="021" x="1143.0" y="2613.0" curvePoint="false"/>
+ <arcpath id="000" x="1450.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="1450.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="002" x="1270.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="003" x="1270.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="004" x="1270.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="005" x="1270.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="006" x="1270.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="007" x="1270.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="008" x="1270.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="009" x="1270.0" y="1984.0" curvePoint="false"/>
+ <arcpath id="010" x="1270.0" y="2040.0" curvePoint="false"/>
+ <arcpath id="011" x="1270.0" y="2094.0" curvePoint="false"/>
+ <arcpath id="012" x="1270.0" y="2150.0" curvePoint="false"/>
+ <arcpath id="013" x="1270.0" y="2204.0" curvePoint="false"/>
+ <arcpath id="014" x="1270.0" y="2260.0" curvePoint="false"/>
+ <arcpath id="015" x="1270.0" y="2314.0" curvePoint="false"/>
+ <arcpath id="016" x="1270.0" y="2370.0" curvePoint="false"/>
+ <arcpath id="017" x="1270.0" y="2424.0" curvePoint="false"/>
+ <arcpath id="018" x="1270.0" y="2480.0" curvePoint="false"/>
+ <arcpath id="019" x="1270.0" y="2534.0" curvePoint="false"/>
+ <arcpath id="020" x="1215.0" y="2590.0" curvePoint="false"/>
+ <arcpath id="021" x="1218.0" y="2613.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.stop.PassBackToKeeper to NOT_Back.DefHasBall" source="Back.PlayTheBall.stop.PassBackToKeeper" target="NOT_Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1475.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="1475.0" y="1490.0" curvePoint="false"/>
- <arcpath id="002" x="1618.0" y="1434.0" curvePoint="false"/>
- <arcpath id="003" x="1618.0" y="1380.0" curvePoint="false"/>
- <arcpath id="004" x="1165.0" y="1324.0" curvePoint="false"/>
- <arcpath id="005" x="1165.0" y="1270.0" curvePoint="false"/>
- <arcpath id="006" x="1282.0" y="1214.0" curvePoint="false"/>
- <arcpath id="007" x="1282.0" y="1160.0" curvePoint="false"/>
- <arcpath id="008" x="1421.0" y="1104.0" curvePoint="false"/>
- <arcpath id="009" x="1421.0" y="1050.0" curvePoint="false"/>
- <arcpath id="010" x="1421.0" y="1002.0" curvePoint="false"/>
- <arcpath id="011" x="522.0" y="1002.0" curvePoint="false"/>
- <arcpath id="012" x="522.0" y="994.0" curvePoint="false"/>
- <arcpath id="013" x="516.0" y="963.0" curvePoint="false"/>
+ <arcpath id="000" x="1450.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="1450.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="002" x="1588.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="003" x="1588.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="004" x="1270.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="005" x="1270.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="006" x="1271.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="007" x="1271.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="008" x="1278.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="009" x="1278.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="010" x="894.0" y="994.0" curvePoint="false"/>
+ <arcpath id="011" x="888.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.begin to Back.PlayTheBall.PassOrClear.Clear" source="Back.PlayTheBall.begin" target="Back.PlayTheBall.PassOrClear.Clear"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1844.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="1841.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="1063.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="1063.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="1573.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="1570.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="1078.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="1078.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.PassOrClear.Clear to Back.PlayTheBall.PassOrClear.Clear.taken" source="Back.PlayTheBall.PassOrClear.Clear" target="Back.PlayTheBall.PassOrClear.Clear.taken"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1063.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="1063.0" y="884.0" curvePoint="false"/>
- <arcpath id="002" x="1045.0" y="940.0" curvePoint="false"/>
- <arcpath id="003" x="1045.0" y="994.0" curvePoint="false"/>
- <arcpath id="004" x="1101.0" y="1050.0" curvePoint="false"/>
- <arcpath id="005" x="1101.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="000" x="1078.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="1078.0" y="884.0" curvePoint="false"/>
+ <arcpath id="002" x="1060.0" y="940.0" curvePoint="false"/>
+ <arcpath id="003" x="1060.0" y="994.0" curvePoint="false"/>
+ <arcpath id="004" x="958.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="005" x="958.0" y="1073.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.PassOrClear.Clear.taken to Back.PlayTheBall.start.ClearBallUpfield" source="Back.PlayTheBall.PassOrClear.Clear.taken" target="Back.PlayTheBall.start.ClearBallUpfield"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1101.0" y="1073.0" curvePoint="false"/>
- <arcpath id="001" x="1101.0" y="1104.0" curvePoint="false"/>
- <arcpath id="002" x="969.0" y="1160.0" curvePoint="false"/>
- <arcpath id="003" x="969.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="000" x="958.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="001" x="958.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="002" x="958.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="003" x="958.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.start.ClearBallUpfield to action.Back.ClearBallUpfield" source="Back.PlayTheBall.start.ClearBallUpfield" target="action.Back.ClearBallUpfield"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="969.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="966.0" y="1214.0" curvePoint="false"/>
- <arcpath id="002" x="1019.0" y="1270.0" curvePoint="false"/>
- <arcpath id="003" x="1019.0" y="1324.0" curvePoint="false"/>
- <arcpath id="004" x="803.0" y="1380.0" curvePoint="false"/>
- <arcpath id="005" x="803.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="000" x="958.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="955.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="002" x="755.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="003" x="755.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="004" x="773.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="005" x="773.0" y="1403.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.start.ClearBallUpfield to Back.PlayTheBall.ClearBallUpfield.running" source="Back.PlayTheBall.start.ClearBallUpfield" target="Back.PlayTheBall.ClearBallUpfield.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="969.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="972.0" y="1214.0" curvePoint="false"/>
- <arcpath id="002" x="1029.0" y="1270.0" curvePoint="false"/>
- <arcpath id="003" x="1029.0" y="1324.0" curvePoint="false"/>
- <arcpath id="004" x="1047.0" y="1380.0" curvePoint="false"/>
- <arcpath id="005" x="1047.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="000" x="958.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="961.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="002" x="975.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="003" x="975.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="004" x="1017.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="005" x="1017.0" y="1403.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.ClearBallUpfield to Back.PlayTheBall.stop.ClearBallUpfield" source="action.Back.ClearBallUpfield" target="Back.PlayTheBall.stop.ClearBallUpfield"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="803.0" y="1403.0" curvePoint="false"/>
- <arcpath id="001" x="800.0" y="1434.0" curvePoint="false"/>
- <arcpath id="002" x="820.0" y="1490.0" curvePoint="false"/>
- <arcpath id="003" x="823.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="773.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="001" x="770.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="002" x="805.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="003" x="808.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.ClearBallUpfield.running to Back.PlayTheBall.stop.ClearBallUpfield" source="Back.PlayTheBall.ClearBallUpfield.running" target="Back.PlayTheBall.stop.ClearBallUpfield"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1047.0" y="1403.0" curvePoint="false"/>
- <arcpath id="001" x="1044.0" y="1434.0" curvePoint="false"/>
- <arcpath id="002" x="826.0" y="1490.0" curvePoint="false"/>
- <arcpath id="003" x="823.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="1017.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="001" x="1014.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="002" x="811.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="003" x="808.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="BallInOffGoal to Back.PlayTheBall.stop.ClearBallUpfield" source="BallInOffGoal" target="Back.PlayTheBall.stop.ClearBallUpfield"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="703.0" y="1623.0" curvePoint="false"/>
- <arcpath id="001" x="703.0" y="1600.0" curvePoint="false"/>
- <arcpath id="002" x="820.0" y="1544.0" curvePoint="false"/>
- <arcpath id="003" x="823.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="658.0" y="1623.0" curvePoint="false"/>
+ <arcpath id="001" x="658.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="002" x="805.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="003" x="808.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.stop.ClearBallUpfield to Back.PlayTheBall.after.ClearBallUpfield" source="Back.PlayTheBall.stop.ClearBallUpfield" target="Back.PlayTheBall.after.ClearBallUpfield"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="823.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="826.0" y="1544.0" curvePoint="false"/>
- <arcpath id="002" x="925.0" y="1600.0" curvePoint="false"/>
- <arcpath id="003" x="925.0" y="1654.0" curvePoint="false"/>
- <arcpath id="004" x="1002.0" y="1710.0" curvePoint="false"/>
- <arcpath id="005" x="999.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="000" x="808.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="811.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="002" x="940.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="003" x="940.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="004" x="926.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="005" x="923.0" y="1733.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.stop.ClearBallUpfield to BallInOffGoal" source="Back.PlayTheBall.stop.ClearBallUpfield" target="BallInOffGoal"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="823.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="820.0" y="1544.0" curvePoint="false"/>
- <arcpath id="002" x="703.0" y="1600.0" curvePoint="false"/>
- <arcpath id="003" x="703.0" y="1623.0" curvePoint="false"/>
+ <arcpath id="000" x="808.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="805.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="002" x="658.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="003" x="658.0" y="1623.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.ClearBallUpfield to Back.PlayTheBall.stop.ClearBallUpfield_2" source="action.Back.ClearBallUpfield" target="Back.PlayTheBall.stop.ClearBallUpfield_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="803.0" y="1403.0" curvePoint="false"/>
- <arcpath id="001" x="806.0" y="1434.0" curvePoint="false"/>
- <arcpath id="002" x="1141.0" y="1490.0" curvePoint="false"/>
- <arcpath id="003" x="1147.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="773.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="001" x="776.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="002" x="1116.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="003" x="1122.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.ClearBallUpfield.running to Back.PlayTheBall.stop.ClearBallUpfield_2" source="Back.PlayTheBall.ClearBallUpfield.running" target="Back.PlayTheBall.stop.ClearBallUpfield_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1047.0" y="1403.0" curvePoint="false"/>
- <arcpath id="001" x="1050.0" y="1434.0" curvePoint="false"/>
- <arcpath id="002" x="1147.0" y="1490.0" curvePoint="false"/>
- <arcpath id="003" x="1147.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="1017.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="001" x="1020.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="002" x="1122.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="003" x="1122.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Back.DefHasBall to Back.PlayTheBall.stop.ClearBallUpfield_2" source="NOT_Back.DefHasBall" target="Back.PlayTheBall.stop.ClearBallUpfield_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="516.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="516.0" y="994.0" curvePoint="false"/>
- <arcpath id="002" x="516.0" y="998.0" curvePoint="false"/>
- <arcpath id="003" x="1411.0" y="998.0" curvePoint="false"/>
- <arcpath id="004" x="1411.0" y="1050.0" curvePoint="false"/>
- <arcpath id="005" x="1411.0" y="1104.0" curvePoint="false"/>
- <arcpath id="006" x="1272.0" y="1160.0" curvePoint="false"/>
- <arcpath id="007" x="1272.0" y="1214.0" curvePoint="false"/>
- <arcpath id="008" x="1085.0" y="1270.0" curvePoint="false"/>
- <arcpath id="009" x="1085.0" y="1324.0" curvePoint="false"/>
- <arcpath id="010" x="1364.0" y="1380.0" curvePoint="false"/>
- <arcpath id="011" x="1364.0" y="1434.0" curvePoint="false"/>
- <arcpath id="012" x="1153.0" y="1490.0" curvePoint="false"/>
- <arcpath id="013" x="1147.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="888.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="888.0" y="994.0" curvePoint="false"/>
+ <arcpath id="002" x="1268.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="003" x="1268.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="004" x="1261.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="005" x="1261.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="006" x="1130.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="007" x="1130.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="008" x="1334.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="009" x="1334.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="010" x="1128.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="011" x="1122.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.stop.ClearBallUpfield_2 to Back.PlayTheBall.after.ClearBallUpfield" source="Back.PlayTheBall.stop.ClearBallUpfield_2" target="Back.PlayTheBall.after.ClearBallUpfield"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1147.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="1147.0" y="1544.0" curvePoint="false"/>
- <arcpath id="002" x="885.0" y="1600.0" curvePoint="false"/>
- <arcpath id="003" x="885.0" y="1654.0" curvePoint="false"/>
- <arcpath id="004" x="996.0" y="1710.0" curvePoint="false"/>
- <arcpath id="005" x="999.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="000" x="1122.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="1122.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="002" x="870.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="003" x="870.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="004" x="920.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="005" x="923.0" y="1733.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.stop.ClearBallUpfield_2 to NOT_Back.DefHasBall" source="Back.PlayTheBall.stop.ClearBallUpfield_2" target="NOT_Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1147.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="1153.0" y="1490.0" curvePoint="false"/>
- <arcpath id="002" x="1364.0" y="1434.0" curvePoint="false"/>
- <arcpath id="003" x="1364.0" y="1380.0" curvePoint="false"/>
- <arcpath id="004" x="1085.0" y="1324.0" curvePoint="false"/>
- <arcpath id="005" x="1085.0" y="1270.0" curvePoint="false"/>
- <arcpath id="006" x="1272.0" y="1214.0" curvePoint="false"/>
- <arcpath id="007" x="1272.0" y="1160.0" curvePoint="false"/>
- <arcpath id="008" x="1411.0" y="1104.0" curvePoint="false"/>
- <arcpath id="009" x="1411.0" y="1050.0" curvePoint="false"/>
- <arcpath id="010" x="1411.0" y="998.0" curvePoint="false"/>
- <arcpath id="011" x="516.0" y="998.0" curvePoint="false"/>
- <arcpath id="012" x="516.0" y="994.0" curvePoint="false"/>
- <arcpath id="013" x="516.0" y="963.0" curvePoint="false"/>
+ <arcpath id="000" x="1122.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="1128.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="002" x="1334.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="003" x="1334.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="004" x="1130.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="005" x="1130.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="006" x="1261.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="007" x="1261.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="008" x="1268.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="009" x="1268.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="010" x="888.0" y="994.0" curvePoint="false"/>
+ <arcpath id="011" x="888.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.after.ClearBallUpfield to Back.PlayTheBall.call.ReleaseBall" source="Back.PlayTheBall.after.ClearBallUpfield" target="Back.PlayTheBall.call.ReleaseBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="999.0" y="1733.0" curvePoint="false"/>
- <arcpath id="001" x="999.0" y="1764.0" curvePoint="false"/>
- <arcpath id="002" x="1237.0" y="1820.0" curvePoint="false"/>
- <arcpath id="003" x="1237.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="000" x="923.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="001" x="923.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="002" x="923.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="003" x="923.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.call.ReleaseBall to task.Back.ReleaseBall" source="Back.PlayTheBall.call.ReleaseBall" target="task.Back.ReleaseBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1237.0" y="1843.0" curvePoint="false"/>
- <arcpath id="001" x="1240.0" y="1874.0" curvePoint="false"/>
- <arcpath id="002" x="1105.0" y="1930.0" curvePoint="false"/>
- <arcpath id="003" x="1105.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="000" x="923.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="926.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="002" x="3103.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="003" x="3103.0" y="1953.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.call.ReleaseBall to Back.ReleaseBall.begin" source="Back.PlayTheBall.call.ReleaseBall" target="Back.ReleaseBall.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1237.0" y="1843.0" curvePoint="false"/>
- <arcpath id="001" x="1234.0" y="1874.0" curvePoint="false"/>
- <arcpath id="002" x="903.0" y="1930.0" curvePoint="false"/>
- <arcpath id="003" x="903.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="000" x="923.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="920.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="002" x="2901.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="003" x="2901.0" y="1953.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.begin to Back.ReleaseBall.start.LetBallGo" source="Back.ReleaseBall.begin" target="Back.ReleaseBall.start.LetBallGo"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="903.0" y="1953.0" curvePoint="false"/>
- <arcpath id="001" x="903.0" y="1984.0" curvePoint="false"/>
- <arcpath id="002" x="977.0" y="2040.0" curvePoint="false"/>
- <arcpath id="003" x="977.0" y="2063.0" curvePoint="false"/>
+ <arcpath id="000" x="2901.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="001" x="2901.0" y="1984.0" curvePoint="false"/>
+ <arcpath id="002" x="2901.0" y="2040.0" curvePoint="false"/>
+ <arcpath id="003" x="2901.0" y="2063.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.start.LetBallGo to action.Back.LetBallGo" source="Back.ReleaseBall.start.LetBallGo" target="action.Back.LetBallGo"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="977.0" y="2063.0" curvePoint="false"/>
- <arcpath id="001" x="980.0" y="2094.0" curvePoint="false"/>
- <arcpath id="002" x="923.0" y="2150.0" curvePoint="false"/>
- <arcpath id="003" x="923.0" y="2173.0" curvePoint="false"/>
+ <arcpath id="000" x="2901.0" y="2063.0" curvePoint="false"/>
+ <arcpath id="001" x="2904.0" y="2094.0" curvePoint="false"/>
+ <arcpath id="002" x="2992.0" y="2150.0" curvePoint="false"/>
+ <arcpath id="003" x="2992.0" y="2173.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.start.LetBallGo to Back.ReleaseBall.LetBallGo.running" source="Back.ReleaseBall.start.LetBallGo" target="Back.ReleaseBall.LetBallGo.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="977.0" y="2063.0" curvePoint="false"/>
- <arcpath id="001" x="974.0" y="2094.0" curvePoint="false"/>
- <arcpath id="002" x="363.0" y="2150.0" curvePoint="false"/>
- <arcpath id="003" x="363.0" y="2173.0" curvePoint="false"/>
+ <arcpath id="000" x="2901.0" y="2063.0" curvePoint="false"/>
+ <arcpath id="001" x="2898.0" y="2094.0" curvePoint="false"/>
+ <arcpath id="002" x="2706.0" y="2150.0" curvePoint="false"/>
+ <arcpath id="003" x="2706.0" y="2173.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.LetBallGo to Back.ReleaseBall.stop.LetBallGo" source="action.Back.LetBallGo" target="Back.ReleaseBall.stop.LetBallGo"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="923.0" y="2173.0" curvePoint="false"/>
- <arcpath id="001" x="923.0" y="2204.0" curvePoint="false"/>
- <arcpath id="002" x="729.0" y="2260.0" curvePoint="false"/>
- <arcpath id="003" x="723.0" y="2283.0" curvePoint="false"/>
+ <arcpath id="000" x="2992.0" y="2173.0" curvePoint="false"/>
+ <arcpath id="001" x="2992.0" y="2204.0" curvePoint="false"/>
+ <arcpath id="002" x="2832.0" y="2260.0" curvePoint="false"/>
+ <arcpath id="003" x="2826.0" y="2283.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.LetBallGo.running to Back.ReleaseBall.stop.LetBallGo" source="Back.ReleaseBall.LetBallGo.running" target="Back.ReleaseBall.stop.LetBallGo"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="363.0" y="2173.0" curvePoint="false"/>
- <arcpath id="001" x="363.0" y="2204.0" curvePoint="false"/>
- <arcpath id="002" x="723.0" y="2260.0" curvePoint="false"/>
- <arcpath id="003" x="723.0" y="2283.0" curvePoint="false"/>
+ <arcpath id="000" x="2706.0" y="2173.0" curvePoint="false"/>
+ <arcpath id="001" x="2706.0" y="2204.0" curvePoint="false"/>
+ <arcpath id="002" x="2826.0" y="2260.0" curvePoint="false"/>
+ <arcpath id="003" x="2826.0" y="2283.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Back.DefHasBall to Back.ReleaseBall.stop.LetBallGo" source="NOT_Back.DefHasBall" target="Back.ReleaseBall.stop.LetBallGo"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="516.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="510.0" y="994.0" curvePoint="false"/>
+ <arcpath id="000" x="888.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="882.0" y="994.0" curvePoint="false"/>
  <arcpath id="002" x="145.0" y="1050.0" curvePoint="false"/>
  <arcpath id="003" x="145.0" y="1104.0" curvePoint="false"/>
  <arcpath id="004" x="145.0" y="1160.0" curvePoint="false"/>
@@ -894,18 +886,18 @@
  <arcpath id="021" x="145.0" y="2094.0" curvePoint="false"/>
  <arcpath id="022" x="145.0" y="2150.0" curvePoint="false"/>
  <arcpath id="023" x="145.0" y="2204.0" curvePoint="false"/>
- <arcpath id="024" x="717.0" y="2260.0" curvePoint="false"/>
- <arcpath id="025" x="723.0" y="2283.0" curvePoint="false"/>
+ <arcpath id="024" x="2820.0" y="2260.0" curvePoint="false"/>
+ <arcpath id="025" x="2826.0" y="2283.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.stop.LetBallGo to Back.ReleaseBall.end" source="Back.ReleaseBall.stop.LetBallGo" target="Back.ReleaseBall.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="723.0" y="2283.0" curvePoint="false"/>
- <arcpath id="001" x="723.0" y="2314.0" curvePoint="false"/>
- <arcpath id="002" x="723.0" y="2370.0" curvePoint="false"/>
- <arcpath id="003" x="723.0" y="2393.0" curvePoint="false"/>
+ <arcpath id="000" x="2826.0" y="2283.0" curvePoint="false"/>
+ <arcpath id="001" x="2826.0" y="2314.0" curvePoint="false"/>
+ <arcpath id="002" x="2826.0" y="2370.0" curvePoint="false"/>
+ <arcpath id="003" x="2826.0" y="2393.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.stop.LetBallGo to NOT_Back.DefHasBall" source="Back.ReleaseBall.stop.LetBallGo" target="NOT_Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="723.0" y="2283.0" curvePoint="false"/>
- <arcpath id="001" x="717.0" y="2260.0" curvePoint="false"/>
+ <arcpath id="000" x="2826.0" y="2283.0" curvePoint="false"/>
+ <arcpath id="001" x="2820.0" y="2260.0" curvePoint="false"/>
  <arcpath id="002" x="145.0" y="2204.0" curvePoint="false"/>
  <arcpath id="003" x="145.0" y="2150.0" curvePoint="false"/>
  <arcpath id="004" x="145.0" y="2094.0" curvePoint="false"/>
@@ -928,40 +920,40 @@
  <arcpath id="021" x="145.0" y="1160.0" curvePoint="false"/>
  <arcpath id="022" x="145.0" y="1104.0" curvePoint="false"/>
  <arcpath id="023" x="145.0" y="1050.0" curvePoint="false"/>
- <arcpath id="024" x="510.0" y="994.0" curvePoint="false"/>
- <arcpath id="025" x="516.0" y="963.0" curvePoint="false"/>
+ <arcpath id="024" x="882.0" y="994.0" curvePoint="false"/>
+ <arcpath id="025" x="888.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.end to Back.ReleaseBall.finish" source="Back.ReleaseBall.end" target="Back.ReleaseBall.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="723.0" y="2393.0" curvePoint="false"/>
- <arcpath id="001" x="723.0" y="2424.0" curvePoint="false"/>
- <arcpath id="002" x="900.0" y="2480.0" curvePoint="false"/>
- <arcpath id="003" x="903.0" y="2503.0" curvePoint="false"/>
+ <arcpath id="000" x="2826.0" y="2393.0" curvePoint="false"/>
+ <arcpath id="001" x="2826.0" y="2424.0" curvePoint="false"/>
+ <arcpath id="002" x="2898.0" y="2480.0" curvePoint="false"/>
+ <arcpath id="003" x="2901.0" y="2503.0" curvePoint="false"/>
 </arc>
 <arc id="task.Back.ReleaseBall to Back.ReleaseBall.finish" source="task.Back.ReleaseBall" target="Back.ReleaseBall.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1105.0" y="1953.0" curvePoint="false"/>
- <arcpath id="001" x="1105.0" y="1984.0" curvePoint="false"/>
- <arcpath id="002" x="1231.0" y="2040.0" curvePoint="false"/>
- <arcpath id="003" x="1231.0" y="2094.0" curvePoint="false"/>
- <arcpath id="004" x="1100.0" y="2150.0" curvePoint="false"/>
- <arcpath id="005" x="1100.0" y="2204.0" curvePoint="false"/>
- <arcpath id="006" x="970.0" y="2260.0" curvePoint="false"/>
- <arcpath id="007" x="970.0" y="2314.0" curvePoint="false"/>
- <arcpath id="008" x="945.0" y="2370.0" curvePoint="false"/>
- <arcpath id="009" x="945.0" y="2424.0" curvePoint="false"/>
- <arcpath id="010" x="906.0" y="2480.0" curvePoint="false"/>
- <arcpath id="011" x="903.0" y="2503.0" curvePoint="false"/>
+ <arcpath id="000" x="3103.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="001" x="3103.0" y="1984.0" curvePoint="false"/>
+ <arcpath id="002" x="3155.0" y="2040.0" curvePoint="false"/>
+ <arcpath id="003" x="3155.0" y="2094.0" curvePoint="false"/>
+ <arcpath id="004" x="3169.0" y="2150.0" curvePoint="false"/>
+ <arcpath id="005" x="3169.0" y="2204.0" curvePoint="false"/>
+ <arcpath id="006" x="3073.0" y="2260.0" curvePoint="false"/>
+ <arcpath id="007" x="3073.0" y="2314.0" curvePoint="false"/>
+ <arcpath id="008" x="2996.0" y="2370.0" curvePoint="false"/>
+ <arcpath id="009" x="2996.0" y="2424.0" curvePoint="false"/>
+ <arcpath id="010" x="2904.0" y="2480.0" curvePoint="false"/>
+ <arcpath id="011" x="2901.0" y="2503.0" curvePoint="false"/>
 </arc>
 <arc id="Back.ReleaseBall.finish to Back.PlayTheBall.end" source="Back.ReleaseBall.finish" target="Back.PlayTheBall.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="903.0" y="2503.0" curvePoint="false"/>
- <arcpath id="001" x="903.0" y="2534.0" curvePoint="false"/>
- <arcpath id="002" x="1140.0" y="2590.0" curvePoint="false"/>
- <arcpath id="003" x="1143.0" y="2613.0" curvePoint="false"/>
+ <arcpath id="000" x="2901.0" y="2503.0" curvePoint="false"/>
+ <arcpath id="001" x="2901.0" y="2534.0" curvePoint="false"/>
+ <arcpath id="002" x="1221.0" y="2590.0" curvePoint="false"/>
+ <arcpath id="003" x="1218.0" y="2613.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.end to Back.PlayTheBall.finish" source="Back.PlayTheBall.end" target="Back.PlayTheBall.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1143.0" y="2613.0" curvePoint="false"/>
- <arcpath id="001" x="1143.0" y="2644.0" curvePoint="false"/>
- <arcpath id="002" x="1163.0" y="2700.0" curvePoint="false"/>
- <arcpath id="003" x="1163.0" y="2723.0" curvePoint="false"/>
+ <arcpath id="000" x="1218.0" y="2613.0" curvePoint="false"/>
+ <arcpath id="001" x="1218.0" y="2644.0" curvePoint="false"/>
+ <arcpath id="002" x="1253.0" y="2700.0" curvePoint="false"/>
+ <arcpath id="003" x="1253.0" y="2723.0" curvePoint="false"/>
 </arc>
 <arc id="task.Back.PlayTheBall to Back.PlayTheBall.finish" source="task.Back.PlayTheBall" target="Back.PlayTheBall.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="123.0" y="743.0" curvePoint="false"/>
@@ -1000,12 +992,12 @@
  <arcpath id="033" x="105.0" y="2534.0" curvePoint="false"/>
  <arcpath id="034" x="105.0" y="2590.0" curvePoint="false"/>
  <arcpath id="035" x="105.0" y="2644.0" curvePoint="false"/>
- <arcpath id="036" x="1157.0" y="2700.0" curvePoint="false"/>
- <arcpath id="037" x="1163.0" y="2723.0" curvePoint="false"/>
+ <arcpath id="036" x="1247.0" y="2700.0" curvePoint="false"/>
+ <arcpath id="037" x="1253.0" y="2723.0" curvePoint="false"/>
 </arc>
 <arc id="Back.PlayTheBall.finish to Back.DefenderTask.begin" source="Back.PlayTheBall.finish" target="Back.DefenderTask.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1163.0" y="2723.0" curvePoint="false"/>
- <arcpath id="001" x="1169.0" y="2700.0" curvePoint="false"/>
+ <arcpath id="000" x="1253.0" y="2723.0" curvePoint="false"/>
+ <arcpath id="001" x="1259.0" y="2700.0" curvePoint="false"/>
  <arcpath id="002" x="2598.0" y="2644.0" curvePoint="false"/>
  <arcpath id="003" x="2598.0" y="2590.0" curvePoint="false"/>
  <arcpath id="004" x="2598.0" y="2534.0" curvePoint="false"/>
@@ -1051,101 +1043,101 @@
  <arcpath id="044" x="2598.0" y="334.0" curvePoint="false"/>
  <arcpath id="045" x="2598.0" y="280.0" curvePoint="false"/>
  <arcpath id="046" x="2598.0" y="248.0" curvePoint="false"/>
- <arcpath id="047" x="1155.0" y="248.0" curvePoint="false"/>
- <arcpath id="048" x="1155.0" y="224.0" curvePoint="false"/>
- <arcpath id="049" x="1143.0" y="193.0" curvePoint="false"/>
+ <arcpath id="047" x="1230.0" y="248.0" curvePoint="false"/>
+ <arcpath id="048" x="1230.0" y="224.0" curvePoint="false"/>
+ <arcpath id="049" x="1218.0" y="193.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.begin to Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall" source="Back.DefenderTask.begin" target="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1143.0" y="193.0" curvePoint="false"/>
- <arcpath id="001" x="1136.3333333333333" y="224.0" curvePoint="false"/>
- <arcpath id="002" x="1331.0" y="280.0" curvePoint="false"/>
- <arcpath id="003" x="1331.0" y="303.0" curvePoint="false"/>
+ <arcpath id="000" x="1218.0" y="193.0" curvePoint="false"/>
+ <arcpath id="001" x="1211.3333333333333" y="224.0" curvePoint="false"/>
+ <arcpath id="002" x="1301.0" y="280.0" curvePoint="false"/>
+ <arcpath id="003" x="1301.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Back.DefHasBall to Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall" source="NOT_Back.DefHasBall" target="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="516.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="522.0" y="940.0" curvePoint="false"/>
- <arcpath id="002" x="1031.0" y="884.0" curvePoint="false"/>
- <arcpath id="003" x="1031.0" y="830.0" curvePoint="false"/>
- <arcpath id="004" x="1346.0" y="774.0" curvePoint="false"/>
- <arcpath id="005" x="1346.0" y="720.0" curvePoint="false"/>
+ <arcpath id="000" x="888.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="894.0" y="940.0" curvePoint="false"/>
+ <arcpath id="002" x="940.0" y="884.0" curvePoint="false"/>
+ <arcpath id="003" x="940.0" y="830.0" curvePoint="false"/>
+ <arcpath id="004" x="1044.0" y="774.0" curvePoint="false"/>
+ <arcpath id="005" x="1044.0" y="720.0" curvePoint="false"/>
  <arcpath id="006" x="1294.0" y="664.0" curvePoint="false"/>
  <arcpath id="007" x="1294.0" y="610.0" curvePoint="false"/>
  <arcpath id="008" x="1294.0" y="566.0" curvePoint="false"/>
  <arcpath id="009" x="2057.0" y="566.0" curvePoint="false"/>
  <arcpath id="010" x="2057.0" y="554.0" curvePoint="false"/>
  <arcpath id="011" x="2057.0" y="500.0" curvePoint="false"/>
- <arcpath id="012" x="1105.0" y="444.0" curvePoint="false"/>
- <arcpath id="013" x="1105.0" y="390.0" curvePoint="false"/>
- <arcpath id="014" x="1331.0" y="334.0" curvePoint="false"/>
- <arcpath id="015" x="1331.0" y="303.0" curvePoint="false"/>
+ <arcpath id="012" x="1165.0" y="444.0" curvePoint="false"/>
+ <arcpath id="013" x="1165.0" y="390.0" curvePoint="false"/>
+ <arcpath id="014" x="1301.0" y="334.0" curvePoint="false"/>
+ <arcpath id="015" x="1301.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="Keeper.GKHasBall to Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall" source="Keeper.GKHasBall" target="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="413.0" curvePoint="false"/>
  <arcpath id="001" x="83.0" y="390.0" curvePoint="false"/>
- <arcpath id="002" x="1325.0" y="334.0" curvePoint="false"/>
- <arcpath id="003" x="1331.0" y="303.0" curvePoint="false"/>
+ <arcpath id="002" x="1295.0" y="334.0" curvePoint="false"/>
+ <arcpath id="003" x="1301.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall to Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall.held" source="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall" target="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1331.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="1337.0" y="334.0" curvePoint="false"/>
- <arcpath id="002" x="1225.0" y="390.0" curvePoint="false"/>
- <arcpath id="003" x="1225.0" y="444.0" curvePoint="false"/>
+ <arcpath id="000" x="1301.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="1307.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="1345.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="1345.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="2095.0" y="500.0" curvePoint="false"/>
  <arcpath id="005" x="2095.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall to NOT_Back.DefHasBall" source="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall" target="NOT_Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1331.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="1331.0" y="334.0" curvePoint="false"/>
- <arcpath id="002" x="1105.0" y="390.0" curvePoint="false"/>
- <arcpath id="003" x="1105.0" y="444.0" curvePoint="false"/>
+ <arcpath id="000" x="1301.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="1301.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="1165.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="1165.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="2057.0" y="500.0" curvePoint="false"/>
  <arcpath id="005" x="2057.0" y="554.0" curvePoint="false"/>
  <arcpath id="006" x="2057.0" y="566.0" curvePoint="false"/>
  <arcpath id="007" x="1294.0" y="566.0" curvePoint="false"/>
  <arcpath id="008" x="1294.0" y="610.0" curvePoint="false"/>
  <arcpath id="009" x="1294.0" y="664.0" curvePoint="false"/>
- <arcpath id="010" x="1346.0" y="720.0" curvePoint="false"/>
- <arcpath id="011" x="1346.0" y="774.0" curvePoint="false"/>
- <arcpath id="012" x="1031.0" y="830.0" curvePoint="false"/>
- <arcpath id="013" x="1031.0" y="884.0" curvePoint="false"/>
- <arcpath id="014" x="522.0" y="940.0" curvePoint="false"/>
- <arcpath id="015" x="516.0" y="963.0" curvePoint="false"/>
+ <arcpath id="010" x="1044.0" y="720.0" curvePoint="false"/>
+ <arcpath id="011" x="1044.0" y="774.0" curvePoint="false"/>
+ <arcpath id="012" x="940.0" y="830.0" curvePoint="false"/>
+ <arcpath id="013" x="940.0" y="884.0" curvePoint="false"/>
+ <arcpath id="014" x="894.0" y="940.0" curvePoint="false"/>
+ <arcpath id="015" x="888.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall to Keeper.GKHasBall" source="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall" target="Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1331.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="1325.0" y="334.0" curvePoint="false"/>
+ <arcpath id="000" x="1301.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="1295.0" y="334.0" curvePoint="false"/>
  <arcpath id="002" x="83.0" y="390.0" curvePoint="false"/>
  <arcpath id="003" x="83.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall.held to Back.DefenderTask.start.GetOpen" source="Back.DefenderTask.when.NOT_DefHasBall_Keeper.GKHasBall.held" target="Back.DefenderTask.start.GetOpen"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="2095.0" y="523.0" curvePoint="false"/>
  <arcpath id="001" x="2095.0" y="554.0" curvePoint="false"/>
- <arcpath id="002" x="1332.0" y="610.0" curvePoint="false"/>
- <arcpath id="003" x="1332.0" y="633.0" curvePoint="false"/>
+ <arcpath id="002" x="1363.0" y="610.0" curvePoint="false"/>
+ <arcpath id="003" x="1363.0" y="633.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.start.GetOpen to action.Back.GetOpen" source="Back.DefenderTask.start.GetOpen" target="action.Back.GetOpen"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1332.0" y="633.0" curvePoint="false"/>
- <arcpath id="001" x="1335.0" y="664.0" curvePoint="false"/>
- <arcpath id="002" x="1663.0" y="720.0" curvePoint="false"/>
- <arcpath id="003" x="1663.0" y="743.0" curvePoint="false"/>
+ <arcpath id="000" x="1363.0" y="633.0" curvePoint="false"/>
+ <arcpath id="001" x="1366.0" y="664.0" curvePoint="false"/>
+ <arcpath id="002" x="1392.0" y="720.0" curvePoint="false"/>
+ <arcpath id="003" x="1392.0" y="743.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.start.GetOpen to Back.DefenderTask.GetOpen.running" source="Back.DefenderTask.start.GetOpen" target="Back.DefenderTask.GetOpen.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1332.0" y="633.0" curvePoint="false"/>
- <arcpath id="001" x="1329.0" y="664.0" curvePoint="false"/>
- <arcpath id="002" x="1384.0" y="720.0" curvePoint="false"/>
- <arcpath id="003" x="1384.0" y="743.0" curvePoint="false"/>
+ <arcpath id="000" x="1363.0" y="633.0" curvePoint="false"/>
+ <arcpath id="001" x="1360.0" y="664.0" curvePoint="false"/>
+ <arcpath id="002" x="1113.0" y="720.0" curvePoint="false"/>
+ <arcpath id="003" x="1113.0" y="743.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.GetOpen to Back.DefenderTask.stop.GetOpen" source="action.Back.GetOpen" target="Back.DefenderTask.stop.GetOpen"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1663.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="1663.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="1352.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="1349.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="1392.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="1392.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="1367.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="1364.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.GetOpen.running to Back.DefenderTask.stop.GetOpen" source="Back.DefenderTask.GetOpen.running" target="Back.DefenderTask.stop.GetOpen"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1384.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="1384.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="1346.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="1349.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="1113.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="1113.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="1361.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="1364.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Keeper.GKHasBall to Back.DefenderTask.stop.GetOpen" source="NOT_Keeper.GKHasBall" target="Back.DefenderTask.stop.GetOpen"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="243.0" y="413.0" curvePoint="false"/>
@@ -1153,17 +1145,17 @@
  <arcpath id="002" x="2067.0" y="500.0" curvePoint="false"/>
  <arcpath id="003" x="2067.0" y="554.0" curvePoint="false"/>
  <arcpath id="004" x="2067.0" y="570.0" curvePoint="false"/>
- <arcpath id="005" x="1304.0" y="570.0" curvePoint="false"/>
- <arcpath id="006" x="1304.0" y="610.0" curvePoint="false"/>
- <arcpath id="007" x="1304.0" y="664.0" curvePoint="false"/>
- <arcpath id="008" x="1356.0" y="720.0" curvePoint="false"/>
- <arcpath id="009" x="1356.0" y="774.0" curvePoint="false"/>
- <arcpath id="010" x="1340.0" y="830.0" curvePoint="false"/>
- <arcpath id="011" x="1349.0" y="853.0" curvePoint="false"/>
+ <arcpath id="005" x="1305.0" y="570.0" curvePoint="false"/>
+ <arcpath id="006" x="1305.0" y="610.0" curvePoint="false"/>
+ <arcpath id="007" x="1305.0" y="664.0" curvePoint="false"/>
+ <arcpath id="008" x="1054.0" y="720.0" curvePoint="false"/>
+ <arcpath id="009" x="1054.0" y="774.0" curvePoint="false"/>
+ <arcpath id="010" x="1355.0" y="830.0" curvePoint="false"/>
+ <arcpath id="011" x="1364.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.GetOpen to Back.DefenderTask.begin" source="Back.DefenderTask.stop.GetOpen" target="Back.DefenderTask.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1349.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="1358.0" y="830.0" curvePoint="false"/>
+ <arcpath id="000" x="1364.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="1373.0" y="830.0" curvePoint="false"/>
  <arcpath id="002" x="2548.0" y="774.0" curvePoint="false"/>
  <arcpath id="003" x="2548.0" y="720.0" curvePoint="false"/>
  <arcpath id="004" x="2548.0" y="664.0" curvePoint="false"/>
@@ -1175,18 +1167,18 @@
  <arcpath id="010" x="2548.0" y="334.0" curvePoint="false"/>
  <arcpath id="011" x="2548.0" y="280.0" curvePoint="false"/>
  <arcpath id="012" x="2548.0" y="228.0" curvePoint="false"/>
- <arcpath id="013" x="1141.6666666666667" y="228.0" curvePoint="false"/>
- <arcpath id="014" x="1141.6666666666667" y="224.0" curvePoint="false"/>
- <arcpath id="015" x="1143.0" y="193.0" curvePoint="false"/>
+ <arcpath id="013" x="1216.6666666666667" y="228.0" curvePoint="false"/>
+ <arcpath id="014" x="1216.6666666666667" y="224.0" curvePoint="false"/>
+ <arcpath id="015" x="1218.0" y="193.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.GetOpen to NOT_Keeper.GKHasBall" source="Back.DefenderTask.stop.GetOpen" target="NOT_Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1349.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="1340.0" y="830.0" curvePoint="false"/>
- <arcpath id="002" x="1356.0" y="774.0" curvePoint="false"/>
- <arcpath id="003" x="1356.0" y="720.0" curvePoint="false"/>
- <arcpath id="004" x="1304.0" y="664.0" curvePoint="false"/>
- <arcpath id="005" x="1304.0" y="610.0" curvePoint="false"/>
- <arcpath id="006" x="1304.0" y="570.0" curvePoint="false"/>
+ <arcpath id="000" x="1364.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="1355.0" y="830.0" curvePoint="false"/>
+ <arcpath id="002" x="1054.0" y="774.0" curvePoint="false"/>
+ <arcpath id="003" x="1054.0" y="720.0" curvePoint="false"/>
+ <arcpath id="004" x="1305.0" y="664.0" curvePoint="false"/>
+ <arcpath id="005" x="1305.0" y="610.0" curvePoint="false"/>
+ <arcpath id="006" x="1305.0" y="570.0" curvePoint="false"/>
  <arcpath id="007" x="2067.0" y="570.0" curvePoint="false"/>
  <arcpath id="008" x="2067.0" y="554.0" curvePoint="false"/>
  <arcpath id="009" x="2067.0" y="500.0" curvePoint="false"/>
@@ -1194,78 +1186,78 @@
  <arcpath id="011" x="243.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.begin to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" source="Back.DefenderTask.begin" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1143.0" y="193.0" curvePoint="false"/>
- <arcpath id="001" x="1139.0" y="224.0" curvePoint="false"/>
- <arcpath id="002" x="1757.0" y="280.0" curvePoint="false"/>
- <arcpath id="003" x="1757.0" y="303.0" curvePoint="false"/>
+ <arcpath id="000" x="1218.0" y="193.0" curvePoint="false"/>
+ <arcpath id="001" x="1214.0" y="224.0" curvePoint="false"/>
+ <arcpath id="002" x="1727.0" y="280.0" curvePoint="false"/>
+ <arcpath id="003" x="1727.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Back.DefHasBall to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" source="NOT_Back.DefHasBall" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="516.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="516.0" y="940.0" curvePoint="false"/>
- <arcpath id="002" x="1021.0" y="884.0" curvePoint="false"/>
- <arcpath id="003" x="1021.0" y="830.0" curvePoint="false"/>
- <arcpath id="004" x="1336.0" y="774.0" curvePoint="false"/>
- <arcpath id="005" x="1336.0" y="720.0" curvePoint="false"/>
+ <arcpath id="000" x="888.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="888.0" y="940.0" curvePoint="false"/>
+ <arcpath id="002" x="870.0" y="884.0" curvePoint="false"/>
+ <arcpath id="003" x="870.0" y="830.0" curvePoint="false"/>
+ <arcpath id="004" x="1034.0" y="774.0" curvePoint="false"/>
+ <arcpath id="005" x="1034.0" y="720.0" curvePoint="false"/>
  <arcpath id="006" x="1284.0" y="664.0" curvePoint="false"/>
  <arcpath id="007" x="1284.0" y="610.0" curvePoint="false"/>
  <arcpath id="008" x="1284.0" y="562.0" curvePoint="false"/>
  <arcpath id="009" x="2047.0" y="562.0" curvePoint="false"/>
  <arcpath id="010" x="2047.0" y="554.0" curvePoint="false"/>
  <arcpath id="011" x="2047.0" y="500.0" curvePoint="false"/>
- <arcpath id="012" x="1065.0" y="444.0" curvePoint="false"/>
- <arcpath id="013" x="1065.0" y="390.0" curvePoint="false"/>
- <arcpath id="014" x="1760.0" y="334.0" curvePoint="false"/>
- <arcpath id="015" x="1757.0" y="303.0" curvePoint="false"/>
+ <arcpath id="012" x="1095.0" y="444.0" curvePoint="false"/>
+ <arcpath id="013" x="1095.0" y="390.0" curvePoint="false"/>
+ <arcpath id="014" x="1730.0" y="334.0" curvePoint="false"/>
+ <arcpath id="015" x="1727.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Keeper.GKHasBall to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" source="NOT_Keeper.GKHasBall" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="243.0" y="413.0" curvePoint="false"/>
  <arcpath id="001" x="246.0" y="390.0" curvePoint="false"/>
- <arcpath id="002" x="1748.0" y="334.0" curvePoint="false"/>
- <arcpath id="003" x="1757.0" y="303.0" curvePoint="false"/>
+ <arcpath id="002" x="1718.0" y="334.0" curvePoint="false"/>
+ <arcpath id="003" x="1727.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" source="BallInPenaltyArea" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1543.0" y="413.0" curvePoint="false"/>
- <arcpath id="001" x="1543.0" y="390.0" curvePoint="false"/>
- <arcpath id="002" x="1766.0" y="334.0" curvePoint="false"/>
- <arcpath id="003" x="1757.0" y="303.0" curvePoint="false"/>
+ <arcpath id="000" x="1498.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="1498.0" y="390.0" curvePoint="false"/>
+ <arcpath id="002" x="1736.0" y="334.0" curvePoint="false"/>
+ <arcpath id="003" x="1727.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea.held" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1757.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="1754.0" y="334.0" curvePoint="false"/>
+ <arcpath id="000" x="1727.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="1724.0" y="334.0" curvePoint="false"/>
  <arcpath id="002" x="465.0" y="390.0" curvePoint="false"/>
  <arcpath id="003" x="465.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="483.0" y="500.0" curvePoint="false"/>
  <arcpath id="005" x="483.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea to NOT_Back.DefHasBall" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" target="NOT_Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1757.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="1760.0" y="334.0" curvePoint="false"/>
- <arcpath id="002" x="1065.0" y="390.0" curvePoint="false"/>
- <arcpath id="003" x="1065.0" y="444.0" curvePoint="false"/>
+ <arcpath id="000" x="1727.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="1730.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="1095.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="1095.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="2047.0" y="500.0" curvePoint="false"/>
  <arcpath id="005" x="2047.0" y="554.0" curvePoint="false"/>
  <arcpath id="006" x="2047.0" y="562.0" curvePoint="false"/>
  <arcpath id="007" x="1284.0" y="562.0" curvePoint="false"/>
  <arcpath id="008" x="1284.0" y="610.0" curvePoint="false"/>
  <arcpath id="009" x="1284.0" y="664.0" curvePoint="false"/>
- <arcpath id="010" x="1336.0" y="720.0" curvePoint="false"/>
- <arcpath id="011" x="1336.0" y="774.0" curvePoint="false"/>
- <arcpath id="012" x="1021.0" y="830.0" curvePoint="false"/>
- <arcpath id="013" x="1021.0" y="884.0" curvePoint="false"/>
- <arcpath id="014" x="516.0" y="940.0" curvePoint="false"/>
- <arcpath id="015" x="516.0" y="963.0" curvePoint="false"/>
+ <arcpath id="010" x="1034.0" y="720.0" curvePoint="false"/>
+ <arcpath id="011" x="1034.0" y="774.0" curvePoint="false"/>
+ <arcpath id="012" x="870.0" y="830.0" curvePoint="false"/>
+ <arcpath id="013" x="870.0" y="884.0" curvePoint="false"/>
+ <arcpath id="014" x="888.0" y="940.0" curvePoint="false"/>
+ <arcpath id="015" x="888.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea to NOT_Keeper.GKHasBall" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" target="NOT_Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1757.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="1748.0" y="334.0" curvePoint="false"/>
+ <arcpath id="000" x="1727.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="1718.0" y="334.0" curvePoint="false"/>
  <arcpath id="002" x="246.0" y="390.0" curvePoint="false"/>
  <arcpath id="003" x="243.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea to BallInPenaltyArea" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1757.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="1766.0" y="334.0" curvePoint="false"/>
- <arcpath id="002" x="1543.0" y="390.0" curvePoint="false"/>
- <arcpath id="003" x="1543.0" y="413.0" curvePoint="false"/>
+ <arcpath id="000" x="1727.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="1736.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="1498.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="1498.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea.held to Back.DefenderTask.call.Engage" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_BallInPenaltyArea.held" target="Back.DefenderTask.call.Engage"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="483.0" y="523.0" curvePoint="false"/>
@@ -1276,288 +1268,288 @@
 <arc id="Back.DefenderTask.call.Engage to task.Back.Engage" source="Back.DefenderTask.call.Engage" target="task.Back.Engage"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="483.0" y="633.0" curvePoint="false"/>
  <arcpath id="001" x="486.0" y="664.0" curvePoint="false"/>
- <arcpath id="002" x="1184.0" y="720.0" curvePoint="false"/>
- <arcpath id="003" x="1184.0" y="743.0" curvePoint="false"/>
+ <arcpath id="002" x="3833.0" y="720.0" curvePoint="false"/>
+ <arcpath id="003" x="3833.0" y="743.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.call.Engage to Back.Engage.begin" source="Back.DefenderTask.call.Engage" target="Back.Engage.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="483.0" y="633.0" curvePoint="false"/>
  <arcpath id="001" x="480.0" y="664.0" curvePoint="false"/>
- <arcpath id="002" x="543.0" y="720.0" curvePoint="false"/>
- <arcpath id="003" x="543.0" y="743.0" curvePoint="false"/>
+ <arcpath id="002" x="3543.0" y="720.0" curvePoint="false"/>
+ <arcpath id="003" x="3543.0" y="743.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.begin to Back.Engage.start.MarkAttacker" source="Back.Engage.begin" target="Back.Engage.start.MarkAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="543.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="543.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="761.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="761.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="3543.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="3543.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="3623.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="3623.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.start.MarkAttacker to action.Back.MarkAttacker" source="Back.Engage.start.MarkAttacker" target="action.Back.MarkAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="761.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="758.0" y="884.0" curvePoint="false"/>
- <arcpath id="002" x="689.0" y="940.0" curvePoint="false"/>
- <arcpath id="003" x="689.0" y="994.0" curvePoint="false"/>
- <arcpath id="004" x="603.0" y="1050.0" curvePoint="false"/>
- <arcpath id="005" x="603.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="000" x="3623.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="3620.0" y="884.0" curvePoint="false"/>
+ <arcpath id="002" x="3570.0" y="940.0" curvePoint="false"/>
+ <arcpath id="003" x="3570.0" y="994.0" curvePoint="false"/>
+ <arcpath id="004" x="3588.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="005" x="3588.0" y="1073.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.start.MarkAttacker to Back.Engage.MarkAttacker.running" source="Back.Engage.start.MarkAttacker" target="Back.Engage.MarkAttacker.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="761.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="764.0" y="884.0" curvePoint="false"/>
- <arcpath id="002" x="699.0" y="940.0" curvePoint="false"/>
- <arcpath id="003" x="699.0" y="994.0" curvePoint="false"/>
- <arcpath id="004" x="819.0" y="1050.0" curvePoint="false"/>
- <arcpath id="005" x="819.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="000" x="3623.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="3626.0" y="884.0" curvePoint="false"/>
+ <arcpath id="002" x="3640.0" y="940.0" curvePoint="false"/>
+ <arcpath id="003" x="3640.0" y="994.0" curvePoint="false"/>
+ <arcpath id="004" x="3804.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="005" x="3804.0" y="1073.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.MarkAttacker to Back.Engage.stop.MarkAttacker" source="action.Back.MarkAttacker" target="Back.Engage.stop.MarkAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="603.0" y="1073.0" curvePoint="false"/>
- <arcpath id="001" x="606.0" y="1104.0" curvePoint="false"/>
- <arcpath id="002" x="705.0" y="1160.0" curvePoint="false"/>
- <arcpath id="003" x="708.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="000" x="3588.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="001" x="3591.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="002" x="3690.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="003" x="3693.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.MarkAttacker.running to Back.Engage.stop.MarkAttacker" source="Back.Engage.MarkAttacker.running" target="Back.Engage.stop.MarkAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="819.0" y="1073.0" curvePoint="false"/>
- <arcpath id="001" x="822.0" y="1104.0" curvePoint="false"/>
- <arcpath id="002" x="711.0" y="1160.0" curvePoint="false"/>
- <arcpath id="003" x="708.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="000" x="3804.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="001" x="3807.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="002" x="3696.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="003" x="3693.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefMarking to Back.Engage.stop.MarkAttacker" source="Back.DefMarking" target="Back.Engage.stop.MarkAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="703.0" y="1293.0" curvePoint="false"/>
- <arcpath id="001" x="703.0" y="1270.0" curvePoint="false"/>
- <arcpath id="002" x="711.0" y="1214.0" curvePoint="false"/>
- <arcpath id="003" x="708.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="000" x="3763.0" y="1293.0" curvePoint="false"/>
+ <arcpath id="001" x="3763.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="002" x="3696.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="003" x="3693.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.MarkAttacker to Back.Engage.after.MarkAttacker" source="Back.Engage.stop.MarkAttacker" target="Back.Engage.after.MarkAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="708.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="705.0" y="1214.0" curvePoint="false"/>
- <arcpath id="002" x="425.0" y="1270.0" curvePoint="false"/>
- <arcpath id="003" x="425.0" y="1324.0" curvePoint="false"/>
- <arcpath id="004" x="460.0" y="1380.0" curvePoint="false"/>
- <arcpath id="005" x="463.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="000" x="3693.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="3690.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="002" x="3410.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="003" x="3410.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="004" x="3460.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="005" x="3463.0" y="1403.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.MarkAttacker to Back.DefMarking" source="Back.Engage.stop.MarkAttacker" target="Back.DefMarking"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="708.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="711.0" y="1214.0" curvePoint="false"/>
- <arcpath id="002" x="703.0" y="1270.0" curvePoint="false"/>
- <arcpath id="003" x="703.0" y="1293.0" curvePoint="false"/>
+ <arcpath id="000" x="3693.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="3696.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="002" x="3763.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="003" x="3763.0" y="1293.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.MarkAttacker to Back.Engage.stop.MarkAttacker_2" source="action.Back.MarkAttacker" target="Back.Engage.stop.MarkAttacker_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="603.0" y="1073.0" curvePoint="false"/>
- <arcpath id="001" x="600.0" y="1104.0" curvePoint="false"/>
- <arcpath id="002" x="443.0" y="1160.0" curvePoint="false"/>
- <arcpath id="003" x="443.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="000" x="3588.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="001" x="3585.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="002" x="3428.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="003" x="3428.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.MarkAttacker.running to Back.Engage.stop.MarkAttacker_2" source="Back.Engage.MarkAttacker.running" target="Back.Engage.stop.MarkAttacker_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="819.0" y="1073.0" curvePoint="false"/>
- <arcpath id="001" x="816.0" y="1104.0" curvePoint="false"/>
- <arcpath id="002" x="449.0" y="1160.0" curvePoint="false"/>
- <arcpath id="003" x="443.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="000" x="3804.0" y="1073.0" curvePoint="false"/>
+ <arcpath id="001" x="3801.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="002" x="3434.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="003" x="3428.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInPenaltyArea to Back.Engage.stop.MarkAttacker_2" source="NOT_BallInPenaltyArea" target="Back.Engage.stop.MarkAttacker_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1710.0" y="413.0" curvePoint="false"/>
- <arcpath id="001" x="1710.0" y="444.0" curvePoint="false"/>
- <arcpath id="002" x="185.0" y="500.0" curvePoint="false"/>
- <arcpath id="003" x="185.0" y="554.0" curvePoint="false"/>
- <arcpath id="004" x="185.0" y="610.0" curvePoint="false"/>
- <arcpath id="005" x="185.0" y="664.0" curvePoint="false"/>
+ <arcpath id="000" x="1665.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="1665.0" y="444.0" curvePoint="false"/>
+ <arcpath id="002" x="215.0" y="500.0" curvePoint="false"/>
+ <arcpath id="003" x="215.0" y="554.0" curvePoint="false"/>
+ <arcpath id="004" x="215.0" y="610.0" curvePoint="false"/>
+ <arcpath id="005" x="215.0" y="664.0" curvePoint="false"/>
  <arcpath id="006" x="320.0" y="720.0" curvePoint="false"/>
  <arcpath id="007" x="320.0" y="774.0" curvePoint="false"/>
- <arcpath id="008" x="733.0" y="830.0" curvePoint="false"/>
- <arcpath id="009" x="733.0" y="884.0" curvePoint="false"/>
- <arcpath id="010" x="679.0" y="940.0" curvePoint="false"/>
- <arcpath id="011" x="679.0" y="994.0" curvePoint="false"/>
- <arcpath id="012" x="405.0" y="1050.0" curvePoint="false"/>
- <arcpath id="013" x="405.0" y="1104.0" curvePoint="false"/>
- <arcpath id="014" x="437.0" y="1160.0" curvePoint="false"/>
- <arcpath id="015" x="443.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="008" x="748.0" y="830.0" curvePoint="false"/>
+ <arcpath id="009" x="748.0" y="884.0" curvePoint="false"/>
+ <arcpath id="010" x="420.0" y="940.0" curvePoint="false"/>
+ <arcpath id="011" x="420.0" y="994.0" curvePoint="false"/>
+ <arcpath id="012" x="420.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="013" x="420.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="014" x="3422.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="015" x="3428.0" y="1183.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.MarkAttacker_2 to Back.Engage.after.MarkAttacker" source="Back.Engage.stop.MarkAttacker_2" target="Back.Engage.after.MarkAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="443.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="443.0" y="1214.0" curvePoint="false"/>
- <arcpath id="002" x="465.0" y="1270.0" curvePoint="false"/>
- <arcpath id="003" x="465.0" y="1324.0" curvePoint="false"/>
- <arcpath id="004" x="466.0" y="1380.0" curvePoint="false"/>
- <arcpath id="005" x="463.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="000" x="3428.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="3428.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="002" x="3480.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="003" x="3480.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="004" x="3466.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="005" x="3463.0" y="1403.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.MarkAttacker_2 to NOT_BallInPenaltyArea" source="Back.Engage.stop.MarkAttacker_2" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="443.0" y="1183.0" curvePoint="false"/>
- <arcpath id="001" x="437.0" y="1160.0" curvePoint="false"/>
- <arcpath id="002" x="405.0" y="1104.0" curvePoint="false"/>
- <arcpath id="003" x="405.0" y="1050.0" curvePoint="false"/>
- <arcpath id="004" x="679.0" y="994.0" curvePoint="false"/>
- <arcpath id="005" x="679.0" y="940.0" curvePoint="false"/>
- <arcpath id="006" x="733.0" y="884.0" curvePoint="false"/>
- <arcpath id="007" x="733.0" y="830.0" curvePoint="false"/>
+ <arcpath id="000" x="3428.0" y="1183.0" curvePoint="false"/>
+ <arcpath id="001" x="3422.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="002" x="420.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="003" x="420.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="004" x="420.0" y="994.0" curvePoint="false"/>
+ <arcpath id="005" x="420.0" y="940.0" curvePoint="false"/>
+ <arcpath id="006" x="748.0" y="884.0" curvePoint="false"/>
+ <arcpath id="007" x="748.0" y="830.0" curvePoint="false"/>
  <arcpath id="008" x="320.0" y="774.0" curvePoint="false"/>
  <arcpath id="009" x="320.0" y="720.0" curvePoint="false"/>
- <arcpath id="010" x="185.0" y="664.0" curvePoint="false"/>
- <arcpath id="011" x="185.0" y="610.0" curvePoint="false"/>
- <arcpath id="012" x="185.0" y="554.0" curvePoint="false"/>
- <arcpath id="013" x="185.0" y="500.0" curvePoint="false"/>
- <arcpath id="014" x="1710.0" y="444.0" curvePoint="false"/>
- <arcpath id="015" x="1710.0" y="413.0" curvePoint="false"/>
+ <arcpath id="010" x="215.0" y="664.0" curvePoint="false"/>
+ <arcpath id="011" x="215.0" y="610.0" curvePoint="false"/>
+ <arcpath id="012" x="215.0" y="554.0" curvePoint="false"/>
+ <arcpath id="013" x="215.0" y="500.0" curvePoint="false"/>
+ <arcpath id="014" x="1665.0" y="444.0" curvePoint="false"/>
+ <arcpath id="015" x="1665.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.after.MarkAttacker to Back.Engage.start.TackleAttacker" source="Back.Engage.after.MarkAttacker" target="Back.Engage.start.TackleAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="463.0" y="1403.0" curvePoint="false"/>
- <arcpath id="001" x="463.0" y="1434.0" curvePoint="false"/>
- <arcpath id="002" x="463.0" y="1490.0" curvePoint="false"/>
- <arcpath id="003" x="463.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="000" x="3463.0" y="1403.0" curvePoint="false"/>
+ <arcpath id="001" x="3463.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="002" x="3463.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="003" x="3463.0" y="1513.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.start.TackleAttacker to action.Back.TackleAttacker" source="Back.Engage.start.TackleAttacker" target="action.Back.TackleAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="463.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="466.0" y="1544.0" curvePoint="false"/>
- <arcpath id="002" x="824.0" y="1600.0" curvePoint="false"/>
- <arcpath id="003" x="824.0" y="1654.0" curvePoint="false"/>
- <arcpath id="004" x="749.0" y="1710.0" curvePoint="false"/>
- <arcpath id="005" x="749.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="000" x="3463.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="3466.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="002" x="3815.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="003" x="3815.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="004" x="3833.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="005" x="3833.0" y="1733.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.start.TackleAttacker to Back.Engage.TackleAttacker.running" source="Back.Engage.start.TackleAttacker" target="Back.Engage.TackleAttacker.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="463.0" y="1513.0" curvePoint="false"/>
- <arcpath id="001" x="460.0" y="1544.0" curvePoint="false"/>
- <arcpath id="002" x="445.0" y="1600.0" curvePoint="false"/>
- <arcpath id="003" x="445.0" y="1654.0" curvePoint="false"/>
- <arcpath id="004" x="463.0" y="1710.0" curvePoint="false"/>
- <arcpath id="005" x="463.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="000" x="3463.0" y="1513.0" curvePoint="false"/>
+ <arcpath id="001" x="3460.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="002" x="3445.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="003" x="3445.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="004" x="3463.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="005" x="3463.0" y="1733.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.TackleAttacker to Back.Engage.stop.TackleAttacker" source="action.Back.TackleAttacker" target="Back.Engage.stop.TackleAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="749.0" y="1733.0" curvePoint="false"/>
- <arcpath id="001" x="746.0" y="1764.0" curvePoint="false"/>
- <arcpath id="002" x="689.0" y="1820.0" curvePoint="false"/>
- <arcpath id="003" x="683.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="000" x="3833.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="001" x="3830.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="002" x="3734.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="003" x="3728.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.TackleAttacker.running to Back.Engage.stop.TackleAttacker" source="Back.Engage.TackleAttacker.running" target="Back.Engage.stop.TackleAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="463.0" y="1733.0" curvePoint="false"/>
- <arcpath id="001" x="460.0" y="1764.0" curvePoint="false"/>
- <arcpath id="002" x="683.0" y="1820.0" curvePoint="false"/>
- <arcpath id="003" x="683.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="000" x="3463.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="001" x="3460.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="002" x="3728.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="003" x="3728.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefHasBall to Back.Engage.stop.TackleAttacker" source="Back.DefHasBall" target="Back.Engage.stop.TackleAttacker"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="363.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="363.0" y="994.0" curvePoint="false"/>
- <arcpath id="002" x="345.0" y="1050.0" curvePoint="false"/>
- <arcpath id="003" x="345.0" y="1104.0" curvePoint="false"/>
- <arcpath id="004" x="345.0" y="1160.0" curvePoint="false"/>
- <arcpath id="005" x="345.0" y="1214.0" curvePoint="false"/>
- <arcpath id="006" x="345.0" y="1270.0" curvePoint="false"/>
- <arcpath id="007" x="345.0" y="1324.0" curvePoint="false"/>
- <arcpath id="008" x="345.0" y="1380.0" curvePoint="false"/>
- <arcpath id="009" x="345.0" y="1434.0" curvePoint="false"/>
- <arcpath id="010" x="345.0" y="1490.0" curvePoint="false"/>
- <arcpath id="011" x="345.0" y="1544.0" curvePoint="false"/>
- <arcpath id="012" x="345.0" y="1600.0" curvePoint="false"/>
- <arcpath id="013" x="345.0" y="1654.0" curvePoint="false"/>
- <arcpath id="014" x="345.0" y="1710.0" curvePoint="false"/>
- <arcpath id="015" x="345.0" y="1764.0" curvePoint="false"/>
- <arcpath id="016" x="677.0" y="1820.0" curvePoint="false"/>
- <arcpath id="017" x="683.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="000" x="3378.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="3378.0" y="994.0" curvePoint="false"/>
+ <arcpath id="002" x="3360.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="003" x="3360.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="004" x="3360.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="005" x="3360.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="006" x="3360.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="007" x="3360.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="008" x="3360.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="009" x="3360.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="010" x="3360.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="011" x="3360.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="012" x="3360.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="013" x="3360.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="014" x="3360.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="015" x="3360.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="016" x="3722.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="017" x="3728.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.TackleAttacker to Back.Engage.end" source="Back.Engage.stop.TackleAttacker" target="Back.Engage.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="683.0" y="1843.0" curvePoint="false"/>
- <arcpath id="001" x="683.0" y="1874.0" curvePoint="false"/>
- <arcpath id="002" x="700.0" y="1930.0" curvePoint="false"/>
- <arcpath id="003" x="703.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="000" x="3728.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="3728.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="002" x="3760.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="003" x="3763.0" y="1953.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.TackleAttacker to Back.DefHasBall" source="Back.Engage.stop.TackleAttacker" target="Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="683.0" y="1843.0" curvePoint="false"/>
- <arcpath id="001" x="677.0" y="1820.0" curvePoint="false"/>
- <arcpath id="002" x="345.0" y="1764.0" curvePoint="false"/>
- <arcpath id="003" x="345.0" y="1710.0" curvePoint="false"/>
- <arcpath id="004" x="345.0" y="1654.0" curvePoint="false"/>
- <arcpath id="005" x="345.0" y="1600.0" curvePoint="false"/>
- <arcpath id="006" x="345.0" y="1544.0" curvePoint="false"/>
- <arcpath id="007" x="345.0" y="1490.0" curvePoint="false"/>
- <arcpath id="008" x="345.0" y="1434.0" curvePoint="false"/>
- <arcpath id="009" x="345.0" y="1380.0" curvePoint="false"/>
- <arcpath id="010" x="345.0" y="1324.0" curvePoint="false"/>
- <arcpath id="011" x="345.0" y="1270.0" curvePoint="false"/>
- <arcpath id="012" x="345.0" y="1214.0" curvePoint="false"/>
- <arcpath id="013" x="345.0" y="1160.0" curvePoint="false"/>
- <arcpath id="014" x="345.0" y="1104.0" curvePoint="false"/>
- <arcpath id="015" x="345.0" y="1050.0" curvePoint="false"/>
- <arcpath id="016" x="363.0" y="994.0" curvePoint="false"/>
- <arcpath id="017" x="363.0" y="963.0" curvePoint="false"/>
+ <arcpath id="000" x="3728.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="3722.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="002" x="3360.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="003" x="3360.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="004" x="3360.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="005" x="3360.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="006" x="3360.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="007" x="3360.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="008" x="3360.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="009" x="3360.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="010" x="3360.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="011" x="3360.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="012" x="3360.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="013" x="3360.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="014" x="3360.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="015" x="3360.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="016" x="3378.0" y="994.0" curvePoint="false"/>
+ <arcpath id="017" x="3378.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.TackleAttacker to Back.Engage.stop.TackleAttacker_2" source="action.Back.TackleAttacker" target="Back.Engage.stop.TackleAttacker_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="749.0" y="1733.0" curvePoint="false"/>
- <arcpath id="001" x="752.0" y="1764.0" curvePoint="false"/>
- <arcpath id="002" x="948.0" y="1820.0" curvePoint="false"/>
- <arcpath id="003" x="948.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="000" x="3833.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="001" x="3836.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="002" x="3993.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="003" x="3993.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.TackleAttacker.running to Back.Engage.stop.TackleAttacker_2" source="Back.Engage.TackleAttacker.running" target="Back.Engage.stop.TackleAttacker_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="463.0" y="1733.0" curvePoint="false"/>
- <arcpath id="001" x="466.0" y="1764.0" curvePoint="false"/>
- <arcpath id="002" x="942.0" y="1820.0" curvePoint="false"/>
- <arcpath id="003" x="948.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="000" x="3463.0" y="1733.0" curvePoint="false"/>
+ <arcpath id="001" x="3466.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="002" x="3987.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="003" x="3993.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Back.DefMarking to Back.Engage.stop.TackleAttacker_2" source="NOT_Back.DefMarking" target="Back.Engage.stop.TackleAttacker_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="856.0" y="1293.0" curvePoint="false"/>
- <arcpath id="001" x="856.0" y="1324.0" curvePoint="false"/>
- <arcpath id="002" x="703.0" y="1380.0" curvePoint="false"/>
- <arcpath id="003" x="703.0" y="1434.0" curvePoint="false"/>
- <arcpath id="004" x="717.0" y="1490.0" curvePoint="false"/>
- <arcpath id="005" x="717.0" y="1544.0" curvePoint="false"/>
- <arcpath id="006" x="834.0" y="1600.0" curvePoint="false"/>
- <arcpath id="007" x="834.0" y="1654.0" curvePoint="false"/>
- <arcpath id="008" x="961.0" y="1710.0" curvePoint="false"/>
- <arcpath id="009" x="961.0" y="1764.0" curvePoint="false"/>
- <arcpath id="010" x="954.0" y="1820.0" curvePoint="false"/>
- <arcpath id="011" x="948.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="000" x="3916.0" y="1293.0" curvePoint="false"/>
+ <arcpath id="001" x="3916.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="002" x="3703.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="003" x="3703.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="004" x="3717.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="005" x="3717.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="006" x="3855.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="007" x="3855.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="008" x="4045.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="009" x="4045.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="010" x="3999.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="011" x="3993.0" y="1843.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.TackleAttacker_2 to Back.Engage.end" source="Back.Engage.stop.TackleAttacker_2" target="Back.Engage.end"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="948.0" y="1843.0" curvePoint="false"/>
- <arcpath id="001" x="948.0" y="1874.0" curvePoint="false"/>
- <arcpath id="002" x="706.0" y="1930.0" curvePoint="false"/>
- <arcpath id="003" x="703.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="000" x="3993.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="3993.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="002" x="3766.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="003" x="3763.0" y="1953.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.stop.TackleAttacker_2 to NOT_Back.DefMarking" source="Back.Engage.stop.TackleAttacker_2" target="NOT_Back.DefMarking"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="948.0" y="1843.0" curvePoint="false"/>
- <arcpath id="001" x="954.0" y="1820.0" curvePoint="false"/>
- <arcpath id="002" x="961.0" y="1764.0" curvePoint="false"/>
- <arcpath id="003" x="961.0" y="1710.0" curvePoint="false"/>
- <arcpath id="004" x="834.0" y="1654.0" curvePoint="false"/>
- <arcpath id="005" x="834.0" y="1600.0" curvePoint="false"/>
- <arcpath id="006" x="717.0" y="1544.0" curvePoint="false"/>
- <arcpath id="007" x="717.0" y="1490.0" curvePoint="false"/>
- <arcpath id="008" x="703.0" y="1434.0" curvePoint="false"/>
- <arcpath id="009" x="703.0" y="1380.0" curvePoint="false"/>
- <arcpath id="010" x="856.0" y="1324.0" curvePoint="false"/>
- <arcpath id="011" x="856.0" y="1293.0" curvePoint="false"/>
+ <arcpath id="000" x="3993.0" y="1843.0" curvePoint="false"/>
+ <arcpath id="001" x="3999.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="002" x="4045.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="003" x="4045.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="004" x="3855.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="005" x="3855.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="006" x="3717.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="007" x="3717.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="008" x="3703.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="009" x="3703.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="010" x="3916.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="011" x="3916.0" y="1293.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.end to Back.Engage.finish" source="Back.Engage.end" target="Back.Engage.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="703.0" y="1953.0" curvePoint="false"/>
- <arcpath id="001" x="703.0" y="1984.0" curvePoint="false"/>
- <arcpath id="002" x="797.0" y="2040.0" curvePoint="false"/>
- <arcpath id="003" x="803.0" y="2063.0" curvePoint="false"/>
+ <arcpath id="000" x="3763.0" y="1953.0" curvePoint="false"/>
+ <arcpath id="001" x="3763.0" y="1984.0" curvePoint="false"/>
+ <arcpath id="002" x="3908.0" y="2040.0" curvePoint="false"/>
+ <arcpath id="003" x="3908.0" y="2063.0" curvePoint="false"/>
 </arc>
 <arc id="task.Back.Engage to Back.Engage.finish" source="task.Back.Engage" target="Back.Engage.finish"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1184.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="1184.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="1001.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="1001.0" y="884.0" curvePoint="false"/>
- <arcpath id="004" x="725.0" y="940.0" curvePoint="false"/>
- <arcpath id="005" x="725.0" y="994.0" curvePoint="false"/>
- <arcpath id="006" x="1073.0" y="1050.0" curvePoint="false"/>
- <arcpath id="007" x="1073.0" y="1104.0" curvePoint="false"/>
- <arcpath id="008" x="941.0" y="1160.0" curvePoint="false"/>
- <arcpath id="009" x="941.0" y="1214.0" curvePoint="false"/>
- <arcpath id="010" x="645.0" y="1270.0" curvePoint="false"/>
- <arcpath id="011" x="645.0" y="1324.0" curvePoint="false"/>
- <arcpath id="012" x="713.0" y="1380.0" curvePoint="false"/>
- <arcpath id="013" x="713.0" y="1434.0" curvePoint="false"/>
- <arcpath id="014" x="1119.0" y="1490.0" curvePoint="false"/>
- <arcpath id="015" x="1119.0" y="1544.0" curvePoint="false"/>
- <arcpath id="016" x="844.0" y="1600.0" curvePoint="false"/>
- <arcpath id="017" x="844.0" y="1654.0" curvePoint="false"/>
- <arcpath id="018" x="971.0" y="1710.0" curvePoint="false"/>
- <arcpath id="019" x="971.0" y="1764.0" curvePoint="false"/>
- <arcpath id="020" x="1209.0" y="1820.0" curvePoint="false"/>
- <arcpath id="021" x="1209.0" y="1874.0" curvePoint="false"/>
- <arcpath id="022" x="838.0" y="1930.0" curvePoint="false"/>
- <arcpath id="023" x="838.0" y="1984.0" curvePoint="false"/>
- <arcpath id="024" x="803.0" y="2040.0" curvePoint="false"/>
- <arcpath id="025" x="803.0" y="2063.0" curvePoint="false"/>
+ <arcpath id="000" x="3833.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="3833.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="3863.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="3863.0" y="884.0" curvePoint="false"/>
+ <arcpath id="004" x="3815.0" y="940.0" curvePoint="false"/>
+ <arcpath id="005" x="3815.0" y="994.0" curvePoint="false"/>
+ <arcpath id="006" x="4058.0" y="1050.0" curvePoint="false"/>
+ <arcpath id="007" x="4058.0" y="1104.0" curvePoint="false"/>
+ <arcpath id="008" x="3926.0" y="1160.0" curvePoint="false"/>
+ <arcpath id="009" x="3926.0" y="1214.0" curvePoint="false"/>
+ <arcpath id="010" x="3675.0" y="1270.0" curvePoint="false"/>
+ <arcpath id="011" x="3675.0" y="1324.0" curvePoint="false"/>
+ <arcpath id="012" x="3713.0" y="1380.0" curvePoint="false"/>
+ <arcpath id="013" x="3713.0" y="1434.0" curvePoint="false"/>
+ <arcpath id="014" x="3975.0" y="1490.0" curvePoint="false"/>
+ <arcpath id="015" x="3975.0" y="1544.0" curvePoint="false"/>
+ <arcpath id="016" x="3925.0" y="1600.0" curvePoint="false"/>
+ <arcpath id="017" x="3925.0" y="1654.0" curvePoint="false"/>
+ <arcpath id="018" x="4055.0" y="1710.0" curvePoint="false"/>
+ <arcpath id="019" x="4055.0" y="1764.0" curvePoint="false"/>
+ <arcpath id="020" x="4254.0" y="1820.0" curvePoint="false"/>
+ <arcpath id="021" x="4254.0" y="1874.0" curvePoint="false"/>
+ <arcpath id="022" x="3925.0" y="1930.0" curvePoint="false"/>
+ <arcpath id="023" x="3925.0" y="1984.0" curvePoint="false"/>
+ <arcpath id="024" x="3914.0" y="2040.0" curvePoint="false"/>
+ <arcpath id="025" x="3908.0" y="2063.0" curvePoint="false"/>
 </arc>
 <arc id="Back.Engage.finish to Back.DefenderTask.begin" source="Back.Engage.finish" target="Back.DefenderTask.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="803.0" y="2063.0" curvePoint="false"/>
- <arcpath id="001" x="809.0" y="2040.0" curvePoint="false"/>
+ <arcpath id="000" x="3908.0" y="2063.0" curvePoint="false"/>
+ <arcpath id="001" x="3902.0" y="2040.0" curvePoint="false"/>
  <arcpath id="002" x="2588.0" y="1984.0" curvePoint="false"/>
  <arcpath id="003" x="2588.0" y="1930.0" curvePoint="false"/>
  <arcpath id="004" x="2588.0" y="1874.0" curvePoint="false"/>
@@ -1591,23 +1583,23 @@
  <arcpath id="032" x="2588.0" y="334.0" curvePoint="false"/>
  <arcpath id="033" x="2588.0" y="280.0" curvePoint="false"/>
  <arcpath id="034" x="2588.0" y="244.0" curvePoint="false"/>
- <arcpath id="035" x="1152.3333333333333" y="244.0" curvePoint="false"/>
- <arcpath id="036" x="1152.3333333333333" y="224.0" curvePoint="false"/>
- <arcpath id="037" x="1143.0" y="193.0" curvePoint="false"/>
+ <arcpath id="035" x="1227.3333333333333" y="244.0" curvePoint="false"/>
+ <arcpath id="036" x="1227.3333333333333" y="224.0" curvePoint="false"/>
+ <arcpath id="037" x="1218.0" y="193.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.begin to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" source="Back.DefenderTask.begin" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1143.0" y="193.0" curvePoint="false"/>
- <arcpath id="001" x="1133.6666666666667" y="224.0" curvePoint="false"/>
- <arcpath id="002" x="723.0" y="280.0" curvePoint="false"/>
- <arcpath id="003" x="723.0" y="303.0" curvePoint="false"/>
+ <arcpath id="000" x="1218.0" y="193.0" curvePoint="false"/>
+ <arcpath id="001" x="1208.6666666666667" y="224.0" curvePoint="false"/>
+ <arcpath id="002" x="693.0" y="280.0" curvePoint="false"/>
+ <arcpath id="003" x="693.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Back.DefHasBall to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" source="NOT_Back.DefHasBall" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="516.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="510.0" y="940.0" curvePoint="false"/>
- <arcpath id="002" x="1011.0" y="884.0" curvePoint="false"/>
- <arcpath id="003" x="1011.0" y="830.0" curvePoint="false"/>
- <arcpath id="004" x="1326.0" y="774.0" curvePoint="false"/>
- <arcpath id="005" x="1326.0" y="720.0" curvePoint="false"/>
+ <arcpath id="000" x="888.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="882.0" y="940.0" curvePoint="false"/>
+ <arcpath id="002" x="825.0" y="884.0" curvePoint="false"/>
+ <arcpath id="003" x="825.0" y="830.0" curvePoint="false"/>
+ <arcpath id="004" x="1024.0" y="774.0" curvePoint="false"/>
+ <arcpath id="005" x="1024.0" y="720.0" curvePoint="false"/>
  <arcpath id="006" x="1274.0" y="664.0" curvePoint="false"/>
  <arcpath id="007" x="1274.0" y="610.0" curvePoint="false"/>
  <arcpath id="008" x="1274.0" y="558.0" curvePoint="false"/>
@@ -1616,32 +1608,32 @@
  <arcpath id="011" x="2037.0" y="500.0" curvePoint="false"/>
  <arcpath id="012" x="1025.0" y="444.0" curvePoint="false"/>
  <arcpath id="013" x="1025.0" y="390.0" curvePoint="false"/>
- <arcpath id="014" x="726.0" y="334.0" curvePoint="false"/>
- <arcpath id="015" x="723.0" y="303.0" curvePoint="false"/>
+ <arcpath id="014" x="696.0" y="334.0" curvePoint="false"/>
+ <arcpath id="015" x="693.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Keeper.GKHasBall to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" source="NOT_Keeper.GKHasBall" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="243.0" y="413.0" curvePoint="false"/>
  <arcpath id="001" x="240.0" y="390.0" curvePoint="false"/>
- <arcpath id="002" x="714.0" y="334.0" curvePoint="false"/>
- <arcpath id="003" x="723.0" y="303.0" curvePoint="false"/>
+ <arcpath id="002" x="684.0" y="334.0" curvePoint="false"/>
+ <arcpath id="003" x="693.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_BallInPenaltyArea to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" source="NOT_BallInPenaltyArea" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1710.0" y="413.0" curvePoint="false"/>
- <arcpath id="001" x="1710.0" y="390.0" curvePoint="false"/>
- <arcpath id="002" x="732.0" y="334.0" curvePoint="false"/>
- <arcpath id="003" x="723.0" y="303.0" curvePoint="false"/>
+ <arcpath id="000" x="1665.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="1665.0" y="390.0" curvePoint="false"/>
+ <arcpath id="002" x="702.0" y="334.0" curvePoint="false"/>
+ <arcpath id="003" x="693.0" y="303.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea to Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea.held" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" target="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea.held"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="723.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="720.0" y="334.0" curvePoint="false"/>
+ <arcpath id="000" x="693.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="690.0" y="334.0" curvePoint="false"/>
  <arcpath id="002" x="505.0" y="390.0" curvePoint="false"/>
  <arcpath id="003" x="505.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="1098.0" y="500.0" curvePoint="false"/>
  <arcpath id="005" x="1098.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea to NOT_Back.DefHasBall" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" target="NOT_Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="723.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="726.0" y="334.0" curvePoint="false"/>
+ <arcpath id="000" x="693.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="696.0" y="334.0" curvePoint="false"/>
  <arcpath id="002" x="1025.0" y="390.0" curvePoint="false"/>
  <arcpath id="003" x="1025.0" y="444.0" curvePoint="false"/>
  <arcpath id="004" x="2037.0" y="500.0" curvePoint="false"/>
@@ -1650,24 +1642,24 @@
  <arcpath id="007" x="1274.0" y="558.0" curvePoint="false"/>
  <arcpath id="008" x="1274.0" y="610.0" curvePoint="false"/>
  <arcpath id="009" x="1274.0" y="664.0" curvePoint="false"/>
- <arcpath id="010" x="1326.0" y="720.0" curvePoint="false"/>
- <arcpath id="011" x="1326.0" y="774.0" curvePoint="false"/>
- <arcpath id="012" x="1011.0" y="830.0" curvePoint="false"/>
- <arcpath id="013" x="1011.0" y="884.0" curvePoint="false"/>
- <arcpath id="014" x="510.0" y="940.0" curvePoint="false"/>
- <arcpath id="015" x="516.0" y="963.0" curvePoint="false"/>
+ <arcpath id="010" x="1024.0" y="720.0" curvePoint="false"/>
+ <arcpath id="011" x="1024.0" y="774.0" curvePoint="false"/>
+ <arcpath id="012" x="825.0" y="830.0" curvePoint="false"/>
+ <arcpath id="013" x="825.0" y="884.0" curvePoint="false"/>
+ <arcpath id="014" x="882.0" y="940.0" curvePoint="false"/>
+ <arcpath id="015" x="888.0" y="963.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea to NOT_Keeper.GKHasBall" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" target="NOT_Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="723.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="714.0" y="334.0" curvePoint="false"/>
+ <arcpath id="000" x="693.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="684.0" y="334.0" curvePoint="false"/>
  <arcpath id="002" x="240.0" y="390.0" curvePoint="false"/>
  <arcpath id="003" x="243.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea to NOT_BallInPenaltyArea" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea" target="NOT_BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="723.0" y="303.0" curvePoint="false"/>
- <arcpath id="001" x="732.0" y="334.0" curvePoint="false"/>
- <arcpath id="002" x="1710.0" y="390.0" curvePoint="false"/>
- <arcpath id="003" x="1710.0" y="413.0" curvePoint="false"/>
+ <arcpath id="000" x="693.0" y="303.0" curvePoint="false"/>
+ <arcpath id="001" x="702.0" y="334.0" curvePoint="false"/>
+ <arcpath id="002" x="1665.0" y="390.0" curvePoint="false"/>
+ <arcpath id="003" x="1665.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea.held to Back.DefenderTask.start.HoldZone" source="Back.DefenderTask.when.NOT_DefHasBall_NOT_Keeper.GKHasBall_NOT_BallInPenaltyArea.held" target="Back.DefenderTask.start.HoldZone"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="1098.0" y="523.0" curvePoint="false"/>
@@ -1678,42 +1670,42 @@
 <arc id="Back.DefenderTask.start.HoldZone to action.Back.HoldZone" source="Back.DefenderTask.start.HoldZone" target="action.Back.HoldZone"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="734.0" y="633.0" curvePoint="false"/>
  <arcpath id="001" x="737.0" y="664.0" curvePoint="false"/>
- <arcpath id="002" x="996.0" y="720.0" curvePoint="false"/>
- <arcpath id="003" x="996.0" y="743.0" curvePoint="false"/>
+ <arcpath id="002" x="854.0" y="720.0" curvePoint="false"/>
+ <arcpath id="003" x="854.0" y="743.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.start.HoldZone to Back.DefenderTask.HoldZone.running" source="Back.DefenderTask.start.HoldZone" target="Back.DefenderTask.HoldZone.running"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="734.0" y="633.0" curvePoint="false"/>
  <arcpath id="001" x="731.0" y="664.0" curvePoint="false"/>
- <arcpath id="002" x="710.0" y="720.0" curvePoint="false"/>
- <arcpath id="003" x="710.0" y="743.0" curvePoint="false"/>
+ <arcpath id="002" x="568.0" y="720.0" curvePoint="false"/>
+ <arcpath id="003" x="568.0" y="743.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.HoldZone to Back.DefenderTask.stop.HoldZone" source="action.Back.HoldZone" target="Back.DefenderTask.stop.HoldZone"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="996.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="1002.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="1911.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="1914.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="854.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="860.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="1926.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="1929.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.HoldZone.running to Back.DefenderTask.stop.HoldZone" source="Back.DefenderTask.HoldZone.running" target="Back.DefenderTask.stop.HoldZone"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="710.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="716.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="1905.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="1914.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="568.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="574.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="1920.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="1929.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="BallInPenaltyArea to Back.DefenderTask.stop.HoldZone" source="BallInPenaltyArea" target="Back.DefenderTask.stop.HoldZone"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1543.0" y="413.0" curvePoint="false"/>
- <arcpath id="001" x="1543.0" y="444.0" curvePoint="false"/>
+ <arcpath id="000" x="1498.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="1498.0" y="444.0" curvePoint="false"/>
  <arcpath id="002" x="2538.0" y="500.0" curvePoint="false"/>
  <arcpath id="003" x="2538.0" y="554.0" curvePoint="false"/>
- <arcpath id="004" x="1579.0" y="610.0" curvePoint="false"/>
- <arcpath id="005" x="1579.0" y="664.0" curvePoint="false"/>
- <arcpath id="006" x="2028.0" y="720.0" curvePoint="false"/>
- <arcpath id="007" x="2028.0" y="774.0" curvePoint="false"/>
- <arcpath id="008" x="1917.0" y="830.0" curvePoint="false"/>
- <arcpath id="009" x="1914.0" y="853.0" curvePoint="false"/>
+ <arcpath id="004" x="1610.0" y="610.0" curvePoint="false"/>
+ <arcpath id="005" x="1610.0" y="664.0" curvePoint="false"/>
+ <arcpath id="006" x="1757.0" y="720.0" curvePoint="false"/>
+ <arcpath id="007" x="1757.0" y="774.0" curvePoint="false"/>
+ <arcpath id="008" x="1932.0" y="830.0" curvePoint="false"/>
+ <arcpath id="009" x="1929.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.HoldZone to Back.DefenderTask.begin" source="Back.DefenderTask.stop.HoldZone" target="Back.DefenderTask.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1914.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="1923.0" y="830.0" curvePoint="false"/>
+ <arcpath id="000" x="1929.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="1938.0" y="830.0" curvePoint="false"/>
  <arcpath id="002" x="2558.0" y="774.0" curvePoint="false"/>
  <arcpath id="003" x="2558.0" y="720.0" curvePoint="false"/>
  <arcpath id="004" x="2558.0" y="664.0" curvePoint="false"/>
@@ -1725,33 +1717,33 @@
  <arcpath id="010" x="2558.0" y="334.0" curvePoint="false"/>
  <arcpath id="011" x="2558.0" y="280.0" curvePoint="false"/>
  <arcpath id="012" x="2558.0" y="232.0" curvePoint="false"/>
- <arcpath id="013" x="1144.3333333333333" y="232.0" curvePoint="false"/>
- <arcpath id="014" x="1144.3333333333333" y="224.0" curvePoint="false"/>
- <arcpath id="015" x="1143.0" y="193.0" curvePoint="false"/>
+ <arcpath id="013" x="1219.3333333333333" y="232.0" curvePoint="false"/>
+ <arcpath id="014" x="1219.3333333333333" y="224.0" curvePoint="false"/>
+ <arcpath id="015" x="1218.0" y="193.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.HoldZone to BallInPenaltyArea" source="Back.DefenderTask.stop.HoldZone" target="BallInPenaltyArea"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="1914.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="1917.0" y="830.0" curvePoint="false"/>
- <arcpath id="002" x="2028.0" y="774.0" curvePoint="false"/>
- <arcpath id="003" x="2028.0" y="720.0" curvePoint="false"/>
- <arcpath id="004" x="1579.0" y="664.0" curvePoint="false"/>
- <arcpath id="005" x="1579.0" y="610.0" curvePoint="false"/>
+ <arcpath id="000" x="1929.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="1932.0" y="830.0" curvePoint="false"/>
+ <arcpath id="002" x="1757.0" y="774.0" curvePoint="false"/>
+ <arcpath id="003" x="1757.0" y="720.0" curvePoint="false"/>
+ <arcpath id="004" x="1610.0" y="664.0" curvePoint="false"/>
+ <arcpath id="005" x="1610.0" y="610.0" curvePoint="false"/>
  <arcpath id="006" x="2538.0" y="554.0" curvePoint="false"/>
  <arcpath id="007" x="2538.0" y="500.0" curvePoint="false"/>
- <arcpath id="008" x="1543.0" y="444.0" curvePoint="false"/>
- <arcpath id="009" x="1543.0" y="413.0" curvePoint="false"/>
+ <arcpath id="008" x="1498.0" y="444.0" curvePoint="false"/>
+ <arcpath id="009" x="1498.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.HoldZone to Back.DefenderTask.stop.HoldZone_2" source="action.Back.HoldZone" target="Back.DefenderTask.stop.HoldZone_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="996.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="990.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="186.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="183.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="854.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="848.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="201.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="198.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.HoldZone.running to Back.DefenderTask.stop.HoldZone_2" source="Back.DefenderTask.HoldZone.running" target="Back.DefenderTask.stop.HoldZone_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="710.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="704.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="180.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="183.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="568.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="562.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="195.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="198.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Keeper.GKHasBall to Back.DefenderTask.stop.HoldZone_2" source="Keeper.GKHasBall" target="Back.DefenderTask.stop.HoldZone_2"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="413.0" curvePoint="false"/>
@@ -1762,12 +1754,12 @@
  <arcpath id="005" x="65.0" y="664.0" curvePoint="false"/>
  <arcpath id="006" x="300.0" y="720.0" curvePoint="false"/>
  <arcpath id="007" x="300.0" y="774.0" curvePoint="false"/>
- <arcpath id="008" x="174.0" y="830.0" curvePoint="false"/>
- <arcpath id="009" x="183.0" y="853.0" curvePoint="false"/>
+ <arcpath id="008" x="189.0" y="830.0" curvePoint="false"/>
+ <arcpath id="009" x="198.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.HoldZone_2 to Back.DefenderTask.begin" source="Back.DefenderTask.stop.HoldZone_2" target="Back.DefenderTask.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="183.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="192.0" y="830.0" curvePoint="false"/>
+ <arcpath id="000" x="198.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="207.0" y="830.0" curvePoint="false"/>
  <arcpath id="002" x="2568.0" y="774.0" curvePoint="false"/>
  <arcpath id="003" x="2568.0" y="720.0" curvePoint="false"/>
  <arcpath id="004" x="2568.0" y="664.0" curvePoint="false"/>
@@ -1779,13 +1771,13 @@
  <arcpath id="010" x="2568.0" y="334.0" curvePoint="false"/>
  <arcpath id="011" x="2568.0" y="280.0" curvePoint="false"/>
  <arcpath id="012" x="2568.0" y="236.0" curvePoint="false"/>
- <arcpath id="013" x="1147.0" y="236.0" curvePoint="false"/>
- <arcpath id="014" x="1147.0" y="224.0" curvePoint="false"/>
- <arcpath id="015" x="1143.0" y="193.0" curvePoint="false"/>
+ <arcpath id="013" x="1222.0" y="236.0" curvePoint="false"/>
+ <arcpath id="014" x="1222.0" y="224.0" curvePoint="false"/>
+ <arcpath id="015" x="1218.0" y="193.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.HoldZone_2 to Keeper.GKHasBall" source="Back.DefenderTask.stop.HoldZone_2" target="Keeper.GKHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="183.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="174.0" y="830.0" curvePoint="false"/>
+ <arcpath id="000" x="198.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="189.0" y="830.0" curvePoint="false"/>
  <arcpath id="002" x="300.0" y="774.0" curvePoint="false"/>
  <arcpath id="003" x="300.0" y="720.0" curvePoint="false"/>
  <arcpath id="004" x="65.0" y="664.0" curvePoint="false"/>
@@ -1796,26 +1788,26 @@
  <arcpath id="009" x="83.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="action.Back.HoldZone to Back.DefenderTask.stop.HoldZone_3" source="action.Back.HoldZone" target="Back.DefenderTask.stop.HoldZone_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="996.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="996.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="462.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="462.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="854.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="854.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="477.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="477.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.HoldZone.running to Back.DefenderTask.stop.HoldZone_3" source="Back.DefenderTask.HoldZone.running" target="Back.DefenderTask.stop.HoldZone_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="710.0" y="743.0" curvePoint="false"/>
- <arcpath id="001" x="710.0" y="774.0" curvePoint="false"/>
- <arcpath id="002" x="456.0" y="830.0" curvePoint="false"/>
- <arcpath id="003" x="462.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="568.0" y="743.0" curvePoint="false"/>
+ <arcpath id="001" x="568.0" y="774.0" curvePoint="false"/>
+ <arcpath id="002" x="471.0" y="830.0" curvePoint="false"/>
+ <arcpath id="003" x="477.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefHasBall to Back.DefenderTask.stop.HoldZone_3" source="Back.DefHasBall" target="Back.DefenderTask.stop.HoldZone_3"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="363.0" y="963.0" curvePoint="false"/>
- <arcpath id="001" x="360.0" y="940.0" curvePoint="false"/>
- <arcpath id="002" x="462.0" y="884.0" curvePoint="false"/>
- <arcpath id="003" x="462.0" y="853.0" curvePoint="false"/>
+ <arcpath id="000" x="3378.0" y="963.0" curvePoint="false"/>
+ <arcpath id="001" x="3375.0" y="940.0" curvePoint="false"/>
+ <arcpath id="002" x="477.0" y="884.0" curvePoint="false"/>
+ <arcpath id="003" x="477.0" y="853.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.HoldZone_3 to Back.DefenderTask.begin" source="Back.DefenderTask.stop.HoldZone_3" target="Back.DefenderTask.begin"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="462.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="468.0" y="830.0" curvePoint="false"/>
+ <arcpath id="000" x="477.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="483.0" y="830.0" curvePoint="false"/>
  <arcpath id="002" x="2578.0" y="774.0" curvePoint="false"/>
  <arcpath id="003" x="2578.0" y="720.0" curvePoint="false"/>
  <arcpath id="004" x="2578.0" y="664.0" curvePoint="false"/>
@@ -1827,15 +1819,15 @@
  <arcpath id="010" x="2578.0" y="334.0" curvePoint="false"/>
  <arcpath id="011" x="2578.0" y="280.0" curvePoint="false"/>
  <arcpath id="012" x="2578.0" y="240.0" curvePoint="false"/>
- <arcpath id="013" x="1149.6666666666667" y="240.0" curvePoint="false"/>
- <arcpath id="014" x="1149.6666666666667" y="224.0" curvePoint="false"/>
- <arcpath id="015" x="1143.0" y="193.0" curvePoint="false"/>
+ <arcpath id="013" x="1224.6666666666667" y="240.0" curvePoint="false"/>
+ <arcpath id="014" x="1224.6666666666667" y="224.0" curvePoint="false"/>
+ <arcpath id="015" x="1218.0" y="193.0" curvePoint="false"/>
 </arc>
 <arc id="Back.DefenderTask.stop.HoldZone_3 to Back.DefHasBall" source="Back.DefenderTask.stop.HoldZone_3" target="Back.DefHasBall"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="462.0" y="853.0" curvePoint="false"/>
- <arcpath id="001" x="462.0" y="884.0" curvePoint="false"/>
- <arcpath id="002" x="360.0" y="940.0" curvePoint="false"/>
- <arcpath id="003" x="363.0" y="963.0" curvePoint="false"/>
+ <arcpath id="000" x="477.0" y="853.0" curvePoint="false"/>
+ <arcpath id="001" x="477.0" y="884.0" curvePoint="false"/>
+ <arcpath id="002" x="3375.0" y="940.0" curvePoint="false"/>
+ <arcpath id="003" x="3378.0" y="963.0" curvePoint="false"/>
 </arc>
 </net>
 </pnml>

@@ -147,19 +147,19 @@
  <capacity><value>0</value></capacity>
 </place>
 <place id="action.Keeper.StopGK">
- <graphics><position x="516.0" y="398.0"/></graphics>
+ <graphics><position x="531.0" y="398.0"/></graphics>
  <name><value>action.Keeper.StopGK</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="NOT_Keeper.GKStopped">
- <graphics><position x="248.0" y="618.0"/></graphics>
+ <graphics><position x="263.0" y="618.0"/></graphics>
  <name><value>predicate.NOT_Keeper.GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,0</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
 </place>
 <place id="Keeper.GKStopped">
- <graphics><position x="88.0" y="618.0"/></graphics>
+ <graphics><position x="103.0" y="618.0"/></graphics>
  <name><value>predicate.Keeper.GKStopped</value><graphics><offset x="32.0" y="8.0"/></graphics></name>
  <initialMarking><value>Default,1</value><graphics><offset x="0.0" y="0.0"/></graphics></initialMarking>
  <capacity><value>0</value></capacity>
@@ -720,28 +720,28 @@
  <arcpath id="003" x="612.0" y="295.0" curvePoint="false"/>
 </arc>
 <arc id="action.Keeper.StopGK to Keeper.StopGK.GKStopped" source="action.Keeper.StopGK" target="Keeper.StopGK.GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="531.0" y="413.0" curvePoint="false"/>
- <arcpath id="001" x="531.0" y="444.0" curvePoint="false"/>
+ <arcpath id="000" x="546.0" y="413.0" curvePoint="false"/>
+ <arcpath id="001" x="546.0" y="444.0" curvePoint="false"/>
  <arcpath id="002" x="83.0" y="500.0" curvePoint="false"/>
  <arcpath id="003" x="83.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="NOT_Keeper.GKStopped to Keeper.StopGK.GKStopped" source="NOT_Keeper.GKStopped" target="Keeper.StopGK.GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
- <arcpath id="000" x="263.0" y="633.0" curvePoint="false"/>
- <arcpath id="001" x="263.0" y="610.0" curvePoint="false"/>
+ <arcpath id="000" x="278.0" y="633.0" curvePoint="false"/>
+ <arcpath id="001" x="278.0" y="610.0" curvePoint="false"/>
  <arcpath id="002" x="86.0" y="554.0" curvePoint="false"/>
  <arcpath id="003" x="83.0" y="523.0" curvePoint="false"/>
 </arc>
 <arc id="Keeper.StopGK.GKStopped to action.Keeper.StopGK" source="Keeper.StopGK.GKStopped" target="action.Keeper.StopGK"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="523.0" curvePoint="false"/>
  <arcpath id="001" x="83.0" y="500.0" curvePoint="false"/>
- <arcpath id="002" x="531.0" y="444.0" curvePoint="false"/>
- <arcpath id="003" x="531.0" y="413.0" curvePoint="false"/>
+ <arcpath id="002" x="546.0" y="444.0" curvePoint="false"/>
+ <arcpath id="003" x="546.0" y="413.0" curvePoint="false"/>
 </arc>
 <arc id="Keeper.StopGK.GKStopped to Keeper.GKStopped" source="Keeper.StopGK.GKStopped" target="Keeper.GKStopped"><inscription><value>Default,1</value></inscription><type value="normal"/>
  <arcpath id="000" x="83.0" y="523.0" curvePoint="false"/>
  <arcpath id="001" x="80.0" y="554.0" curvePoint="false"/>
- <arcpath id="002" x="103.0" y="610.0" curvePoint="false"/>
- <arcpath id="003" x="103.0" y="633.0" curvePoint="false"/>
+ <arcpath id="002" x="118.0" y="610.0" curvePoint="false"/>
+ <arcpath id="003" x="118.0" y="633.0" curvePoint="false"/>
 </arc>
 </net>
 </pnml>

@@ -32,7 +32,8 @@ ORDER = {
         "explorer", "unbounded", "paths", "timing", "kernel", "index", "bounds", "packing",
     ),
     "gkdsl.net.pnml": ("read", "iso", "pipe", "draft", "values", "xmltree"),
-    "gkdsl.compile.layout": ("engine", "blocks", "route", "place", "order", "rank", "geometry"),
+    "gkdsl.compile.layout": ("engine", "blocks", "route", "place", "order", "rank", "owner",
+                             "geometry"),
 }  # fmt: skip
 
 

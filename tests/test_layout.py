@@ -141,3 +141,37 @@ def test_a_net_from_elsewhere_is_laid_out_readably(model: str, tmp_path: Path) -
     drawn = read_pipe(path)
     assert arcs_over_nodes(drawn) == 0 and overlapping_arcs(drawn) == 0
     assert overlapping_labels(drawn) == 0
+
+
+# -- a team: each robot's plan in a band of rows of its own -------------------------
+
+def _robot_of(label: str, robots: set[str]) -> str:
+    """The robot a label names (task.R.N, action.R.N, predicate.[NOT_]R.N, R.Task...), or ""."""
+    for kind in ("predicate.NOT_", "predicate.", "action.", "task."):
+        if label.startswith(kind):
+            label = label[len(kind):]
+            break
+    head, _, tail = label.partition(".")
+    return head if head in robots and tail else ""
+
+
+@pytest.mark.parametrize("spec", ["specs/team.gk", "tests/data/team/duo.gk"])
+def test_each_robot_stands_in_rows_of_its_own(spec: str, tmp_path: Path) -> None:
+    result = run_gkdsl("compile", spec, "-o", tmp_path, "--format", "pipe")
+    assert result.returncode == 0, result.stderr
+    (path,) = tmp_path.glob("*.pipe.xml")
+    nodes = [(el.find("name/value").text or "",  # type: ignore[union-attr]
+              float(el.find("graphics/position").get("y", "nan")))  # type: ignore[union-attr]
+             for el in ET.parse(path).getroot().iter() if el.tag in ("place", "transition")]
+    robots = {label.split(".")[1] for label, _ in nodes
+              if label.startswith("task.") and label.count(".") >= 2}
+    assert len(robots) >= 2
+    spans: dict[str, tuple[float, float]] = {}
+    for label, y in nodes:
+        who = _robot_of(label, robots)
+        low, high = spans.get(who, (y, y))
+        spans[who] = (min(low, y), max(high, y + 30.0))  # a node is 30 px tall
+    ordered = sorted((span, who) for who, span in spans.items() if who)
+    for (a, first), (b, second) in zip(ordered, ordered[1:], strict=False):
+        assert a[1] <= b[0], f"{first} {a} and {second} {b} share rows"
+    assert spans[""][1] <= ordered[0][0][0], "the world's band is not above the robots'"

@@ -8,7 +8,9 @@ Four steps, each its own module:
   gkdsl's layers gets a plain longest-path layering);
 - order.py: the order within each row, by igraph's Sugiyama crossing
   reduction (compared with grandalf in the commit that chose it);
-- place.py: pixel columns, wide enough for the names, layers in bands;
+- owner.py: whose each node is (a team's robot, a task's plan), read from labels;
+- place.py: pixel columns, wide enough for the names, layers in bands, each
+  called task's plan a column of its own; a team's robots in rows of their own;
 - route.py: arc routes as PIPE arc points, so no arc runs over a node or
   along another, and name offsets, so no name covers a node or a name.
 
@@ -21,6 +23,7 @@ from __future__ import annotations
 from gkdsl.compile.layout.blocks import extent, pieces, shelves
 from gkdsl.compile.layout.geometry import HALF
 from gkdsl.compile.layout.order import order
+from gkdsl.compile.layout.owner import owners
 from gkdsl.compile.layout.place import columns, row_top
 from gkdsl.compile.layout.rank import ranks
 from gkdsl.compile.layout.route import label_offset, routes
@@ -31,7 +34,9 @@ Placed = tuple[dict[str, Point], dict[tuple[str, str], tuple[Point, ...]]]
 
 
 def layout(net: Net) -> Net:
-    parts = pieces(net)
+    # A team's robots stand in rows of their own (rank.py): the whole net is one
+    # block, so that no piece packed in a shelf lands in another robot's rows.
+    parts = [net] if max(owners(net).group.values(), default=0) else pieces(net)
     if len(parts) == 1:
         return _placed(net, *_block(net))
     laid = [(part, _block(part)) for part in parts]

@@ -8,7 +8,10 @@ A route passing a row takes a narrow slot of its own, so it never runs over a
 node there. A loop's way back up keeps to the right of every row it passes.
 
 In the full net the layers stand in bands, left to right: environment,
-executor, coordinator (an action place stands with the plan that starts it).
+executor, coordinator (an action place stands with the plan that starts it);
+within the coordinator, each called task's plan is a column of its own, right
+of its caller's, so a sub-task reads as a block. Of a team, each robot's bands
+stand in rows of their own (rank.py), below the world's, from the left edge.
 Each predicate's NOT_X sits right of its X.
 """
 
@@ -19,6 +22,7 @@ from dataclasses import dataclass
 
 from gkdsl.compile.layout.geometry import SIZE, label_width
 from gkdsl.compile.layout.order import Ordering
+from gkdsl.compile.layout.owner import owners
 from gkdsl.compile.layout.rank import is_predicate, pair_key
 from gkdsl.net.model import Layer, Net
 
@@ -30,6 +34,10 @@ NAME_X = SIZE + 2.0  # a name starts this far right of its node's position
 SLOT = 10.0  # width a passing route takes
 BAND_GAP = 80.0
 SIDE = 1e6  # igraph x given to a loop's way back: right of everything
+# Of the gaps igraph's x leave in a column, the part kept. Measured on the goalkeeper's
+# full net (crossings, width in px): all 5,599 and 37,380; none 5,809 and 15,915;
+# a quarter 5,535 and 20,485 (before the sub-task columns: 5,635 and 16,687).
+KEPT = 0.25
 BANDS = (Layer.ENVIRONMENT, Layer.EXECUTOR, Layer.COORDINATOR, Layer.EXTERNAL)
 
 
@@ -57,7 +65,10 @@ def note(net: Net, node_id: str) -> str:
     return f"{t.decision[1]}: w={t.rate:g}" if t.decision else ""
 
 
-def _band(net: Net, node_id: str) -> int:
+Band = tuple[int, int, int]  # (robot, layer, task column): sorted, the order left to right
+
+
+def _layer(net: Net, node_id: str) -> int:
     if node_id in net.place_index:
         p = net.place(node_id)
         layer = Layer.COORDINATOR if p.label.startswith("action.") else p.layer
@@ -66,12 +77,25 @@ def _band(net: Net, node_id: str) -> int:
     return BANDS.index(layer)
 
 
-def _rows(net: Net, rank: dict[str, int], ordering: Ordering) -> dict[tuple[int, int], list[Item]]:
+def _bands(net: Net, rank: dict[str, int]) -> dict[str, Band]:
+    """Each node's band. A called task's plan is a column of its own, right of its
+    caller's; a robot's bands start again at the left edge, in rows of its own."""
+    who = owners(net)
+    coordinator = BANDS.index(Layer.COORDINATOR)
+    bands = {}
+    for n in rank:
+        layer = _layer(net, n)
+        bands[n] = (who.group[n], layer, who.task[n] if layer == coordinator else 0)
+    if len({b[1:] for b in bands.values()}) == 1:
+        bands = {n: (b[0], 0, 0) for n, b in bands.items()}
+    return bands
+
+
+def _rows(net: Net, rank: dict[str, int], ordering: Ordering,
+          bands: dict[str, Band]) -> dict[tuple[Band, int], list[Item]]:
     """(band, row) -> its items in order."""
-    bands = {n: _band(net, n) for n in rank}
-    if len(set(bands.values())) == 1:
-        bands = dict.fromkeys(rank, 0)
-    rows: dict[tuple[int, int], list[Item]] = defaultdict(list)
+    group_of_row = {rank[n]: b[0] for n, b in bands.items()}
+    rows: dict[tuple[Band, int], list[Item]] = defaultdict(list)
     seq = 0
     for n in rank:
         name = max(label_width(n), label_width(note(net, n)))
@@ -82,8 +106,9 @@ def _rows(net: Net, rank: dict[str, int], ordering: Ordering) -> dict[tuple[int,
         first = rank[link.upper] + 1
         # a way back up (a loop) keeps to the side, the outer loop outside the inner
         side = (SIDE + len(link.dummies)) if (link.lower, link.upper) in ordering.back else None
-        band = bands[link.upper]
-        for k, x in enumerate(link.dummies):
+        _, layer, task = bands[link.upper]
+        for k, x in enumerate(link.dummies):  # in the column of its upper end, of the row's robot
+            band = (group_of_row[first + k], layer, task)
             rows[(band, first + k)].append((x if side is None else side, seq, (i, first + k),
                                             SLOT / 2, SLOT / 2))
             seq += 1
@@ -119,17 +144,24 @@ def _pairs_together(items: list[Item], negatives: dict[str, str],
 
 
 def columns(net: Net, rank: dict[str, int], ordering: Ordering) -> Columns:
-    rows = _rows(net, rank, ordering)
+    bands = _bands(net, rank)
+    rows = _rows(net, rank, ordering, bands)
     centres: dict[str | tuple[int, int], float] = {}
     left = MARGIN
+    robot = 0
     for band in sorted({b for b, _ in rows}):
+        if band[0] != robot:  # each robot's rows start again at the left edge
+            robot, left = band[0], MARGIN
         mine = [items for (b, _), items in rows.items() if b == band]
-        low = min((it[0] for items in mine for it in items if it[0] < SIDE), default=0.0)
+        # igraph orders whole rows, so one column's x leave gaps where the other
+        # columns' nodes stand: keep a quarter of each gap (see KEPT)
+        xs = sorted({it[0] for items in mine for it in items if it[0] < SIDE})
+        dense = {x: i + KEPT * (x - xs[0] - i) for i, x in enumerate(xs)}
         right = left
         for items in mine:
             edge = left
             for desired, _, key, before, after in items:  # igraph's x where names leave room
-                wanted = left + (desired - low) * UNIT if desired < SIDE else edge
+                wanted = left + dense[desired] * UNIT if desired < SIDE else edge
                 c = max(wanted, edge) + before
                 centres[key] = c
                 edge = c + after
@@ -137,24 +169,32 @@ def columns(net: Net, rank: dict[str, int], ordering: Ordering) -> Columns:
         left = right + BAND_GAP
     node = {k: v for k, v in centres.items() if isinstance(k, str)}
     passing = {k: v for k, v in centres.items() if isinstance(k, tuple)}
-    _straighten(ordering, rank, passing)
+    row_right: dict[int, float] = defaultdict(float)  # the right edge of each row's items
+    for (_, row), items in rows.items():
+        for it in items:
+            row_right[row] = max(row_right[row], centres[it[2]] + it[4])
+    _straighten(ordering, rank, passing, row_right)
     return Columns(node, passing)
 
 
 def _straighten(ordering: Ordering, rank: dict[str, int],
-                passing: dict[tuple[int, int], float]) -> None:
+                passing: dict[tuple[int, int], float], row_right: dict[int, float]) -> None:
     """A loop's way back runs up in one straight line, right of the rows it passes.
 
     Only moves rightwards, where a row holds nothing but other ways back: the
-    inner loops are done first, and an outer one keeps outside them.
+    inner loops are done first, and an outer one keeps outside them. Pushed past
+    its own column by an inner loop of another (a sub-task's), it keeps right of
+    everything on the rows it passes, so that it runs over no node there.
     """
     used: dict[int, float] = {}  # row -> x of the last way back placed there
     loops = sorted((len(link.dummies), i) for i, link in enumerate(ordering.links)
                    if link.dummies and (link.lower, link.upper) in ordering.back)
     for _, i in loops:
         rows = range(rank[ordering.links[i].upper] + 1, rank[ordering.links[i].lower])
-        x = max(max(passing[(i, r)] for r in rows),
-                max((used[r] + SLOT for r in rows if r in used), default=0.0))
+        own = max(passing[(i, r)] for r in rows)
+        x = max(own, max((used[r] + SLOT for r in rows if r in used), default=0.0))
+        if x > own:
+            x = max(x, max(row_right[r] for r in rows) + SLOT)
         for r in rows:
             passing[(i, r)] = x
             used[r] = x

@@ -13,7 +13,8 @@ Predicate places are then put where their test arcs stay short: each pair X /
 NOT_X on one row of its own between the skeleton rows, at the median row of
 the transitions that use it. Events, whose only neighbours are predicates,
 go just below their predicates. A net read from a file without gkdsl's layers
-has no predicates: its ranking is the plain longest-path one.
+has no predicates: its ranking is the plain longest-path one. Of a team, the
+world's rows come first, then each robot's (owner.py), so no row holds two robots.
 
 Everything is one pass over the arcs and a sort per row: linear in the net.
 """
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+from gkdsl.compile.layout.owner import owners
 from gkdsl.net.model import Layer, Net
 
 
@@ -108,9 +110,15 @@ def ranks(net: Net) -> tuple[dict[str, int], set[tuple[str, str]]]:
     _place_predicates(net, predicates, neighbours, rank)
     for n in satellites:
         rank[n] = _median([rank[m] for m in neighbours[n]]) + 1
-    used = sorted(set(rank.values()))
-    compact = {r: i for i, r in enumerate(used)}
-    return {n: compact[rank[n]] for n in every}, back
+    return _stacked(every, rank, owners(net).group), back
+
+
+def _stacked(every: list[str], rank: dict[str, int], group: dict[str, int]) -> dict[str, int]:
+    """Rows numbered from 0 without gaps; of a team, the world's rows first, then
+    each robot's, so that each robot's plan stands in a band of its own."""
+    used = sorted({(group[n], r) for n, r in rank.items()})
+    compact = {gr: i for i, gr in enumerate(used)}
+    return {n: compact[(group[n], rank[n])] for n in every}
 
 
 def _place_predicates(net: Net, predicates: set[str], neighbours: dict[str, list[str]],
