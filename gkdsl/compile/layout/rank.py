@@ -23,8 +23,11 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+from gkdsl.compile.layout.geometry import SIZE, label_width
 from gkdsl.compile.layout.owner import owners
 from gkdsl.net.model import Layer, Net
+
+WRAP = 1500.0  # px: a plan-less net's predicates wrap into rows about this wide
 
 
 def is_predicate(net: Net, node_id: str) -> bool:
@@ -131,7 +134,21 @@ def _place_predicates(net: Net, predicates: set[str], neighbours: dict[str, list
             key = pair_key(net, p.id)
             members[key].append(p.id)
             users[key].extend(rank[m] for m in neighbours[p.id] if m in rank)
+    wrap = _wrapped(members) if not any(users.values()) else {}
     for key, ids in members.items():
-        row = _median(users[key]) + 1 if users[key] else 1
+        row = _median(users[key]) + 1 if users[key] else wrap.get(key, 1)
         for pid in ids:
             rank[pid] = row
+
+
+def _wrapped(members: dict[str, list[str]]) -> dict[str, int]:
+    """Of a net with no plan (the environment layer): the predicate pairs in rows of
+    about WRAP px, in net order, each row with its events under it (odd rows)."""
+    row, width, out = 1, 0.0, {}
+    for key, ids in members.items():
+        wide = sum(SIZE + label_width(pid) + 2 * SIZE for pid in ids)
+        if width and width + wide > WRAP:
+            row, width = row + 4, 0.0
+        out[key] = row
+        width += wide
+    return out
