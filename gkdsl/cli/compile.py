@@ -77,6 +77,23 @@ def _output_argument(args: argparse.Namespace) -> str:
 
 
 def run(args: argparse.Namespace, sources: SourceCache) -> int:
+    import gc
+
+    # The nets and texts are many small objects that live until the command ends;
+    # the cyclic collector would only sweep them again and again (1,000 actions:
+    # 0.3 s of it, most when it is enabled again after the passes). Frozen at the
+    # end, they stay out of its way if this runs inside a longer-lived process.
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _run(args, sources)
+    finally:
+        gc.freeze()
+        if enabled:
+            gc.enable()
+
+
+def _run(args: argparse.Namespace, sources: SourceCache) -> int:
     from gkdsl.cli.output import write_all
     from gkdsl.compile.emit import render as render_net
     from gkdsl.compile.layout.engine import layout
