@@ -77,9 +77,10 @@ def _block(net: Net) -> Placed:
     nodes = [*(p.id for p in net.places), *(t.id for t in net.transitions)]
     if not nodes:
         return {}, {}
-    rank, back = ranks(net)
+    who = owners(net)
+    rank, back = ranks(net, who)
     ordering = order(nodes, rank, [(a.source, a.target) for a in net.arcs], frozenset(back))
-    cols = columns(net, rank, ordering)
+    cols = columns(net, rank, ordering, who)
     paths, pitch = routes(ordering, rank, cols)
     where = {n: (cols.node[n] - HALF, row_top(rank[n], pitch)) for n in nodes}
     bends: dict[tuple[str, str], tuple[Point, ...]] = {}

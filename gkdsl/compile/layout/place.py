@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 from gkdsl.compile.layout.geometry import SIZE, label_width
 from gkdsl.compile.layout.order import Ordering
-from gkdsl.compile.layout.owner import owners
+from gkdsl.compile.layout.owner import Owners
 from gkdsl.compile.layout.rank import is_predicate, pair_key
 from gkdsl.net.model import Layer, Net
 
@@ -77,10 +77,9 @@ def _layer(net: Net, node_id: str) -> int:
     return BANDS.index(layer)
 
 
-def _bands(net: Net, rank: dict[str, int]) -> dict[str, Band]:
+def _bands(net: Net, rank: dict[str, int], who: Owners) -> dict[str, Band]:
     """Each node's band. A called task's plan is a column of its own, right of its
     caller's; a robot's bands start again at the left edge, in rows of its own."""
-    who = owners(net)
     coordinator = BANDS.index(Layer.COORDINATOR)
     bands = {}
     for n in rank:
@@ -143,16 +142,19 @@ def _pairs_together(items: list[Item], negatives: dict[str, str],
     items.extend(mine.values())  # a NOT_X whose X is on another row
 
 
-def columns(net: Net, rank: dict[str, int], ordering: Ordering) -> Columns:
-    bands = _bands(net, rank)
+def columns(net: Net, rank: dict[str, int], ordering: Ordering, who: Owners) -> Columns:
+    bands = _bands(net, rank, who)
     rows = _rows(net, rank, ordering, bands)
     centres: dict[str | tuple[int, int], float] = {}
     left = MARGIN
     robot = 0
-    for band in sorted({b for b, _ in rows}):
+    of_band: dict[Band, list[list[Item]]] = defaultdict(list)
+    for (b, _), items in rows.items():
+        of_band[b].append(items)
+    for band in sorted(of_band):
         if band[0] != robot:  # each robot's rows start again at the left edge
             robot, left = band[0], MARGIN
-        mine = [items for (b, _), items in rows.items() if b == band]
+        mine = of_band[band]
         # igraph orders whole rows, so one column's x leave gaps where the other
         # columns' nodes stand: keep a quarter of each gap (see KEPT)
         xs = sorted({it[0] for items in mine for it in items if it[0] < SIDE})

@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections import defaultdict
 
 from gkdsl.compile.layout.geometry import SIZE, label_width
-from gkdsl.compile.layout.owner import owners
+from gkdsl.compile.layout.owner import Owners
 from gkdsl.net.model import Layer, Net
 
 WRAP = 1500.0  # px: a plan-less net's predicates wrap into rows about this wide
@@ -92,7 +92,7 @@ def _median(values: list[int]) -> int:
     return ordered[(len(ordered) - 1) // 2]
 
 
-def ranks(net: Net) -> tuple[dict[str, int], set[tuple[str, str]]]:
+def ranks(net: Net, who: Owners) -> tuple[dict[str, int], set[tuple[str, str]]]:
     """Each node's row, from 0 at the top, and the skeleton's back arcs."""
     every = [*(p.id for p in net.places), *(t.id for t in net.transitions)]
     predicates = {n for n in every if is_predicate(net, n)}
@@ -113,7 +113,7 @@ def ranks(net: Net) -> tuple[dict[str, int], set[tuple[str, str]]]:
     _place_predicates(net, predicates, neighbours, rank)
     for n in satellites:
         rank[n] = _median([rank[m] for m in neighbours[n]]) + 1
-    return _stacked(every, rank, owners(net).group), back
+    return _stacked(every, rank, who.group), back
 
 
 def _stacked(every: list[str], rank: dict[str, int], group: dict[str, int]) -> dict[str, int]:
