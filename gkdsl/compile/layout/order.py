@@ -46,16 +46,54 @@ def order(nodes: list[str], rank: dict[str, int], arcs: list[tuple[str, str]],
         key = (s, t) if rank[s] < rank[t] else (t, s)
         pairs.setdefault(key, len(pairs))
     edges = [(index[u], index[v]) for u, v in pairs]
-    # igraph's C core directly: Graph() imports numpy (0.1 s of every compile) only to
-    # ask whether the edges are an array; Graph.layout_sugiyama calls the same method
-    # with these arguments (hgap 1, vgap 1, no weights) and wraps it in a Layout.
-    base = _igraph().GraphBase
-    coords, routing = base._layout_sugiyama(base(len(nodes), edges, True),
-                                           [rank[n] for n in nodes], None, 1, 1, SWEEPS)
-    x = {n: float(coords[index[n]][0]) for n in nodes}
+    x: dict[str, float] = {}
+    routing: list[list[list[float]]] = [[] for _ in edges]
+    width = 0.0
+    for members, mine in _connected(len(nodes), edges):
+        local = {v: j for j, v in enumerate(members)}
+        coords, routes = _sugiyama([rank[nodes[i]] for i in members],
+                                   [(local[edges[k][0]], local[edges[k][1]]) for k in mine])
+        for i, (cx, _) in zip(members, coords, strict=True):
+            x[nodes[i]] = width + float(cx)
+        for k, route in zip(mine, routes, strict=True):
+            routing[k] = [[width + float(px), float(py)] for px, py in route]
+        width += max((float(c[0]) for c in coords), default=0.0) + 1.0
     links = tuple(Link(u, v, _per_row((x[u], rank[u]), route, (x[v], rank[v])))
                   for (u, v), route in zip(pairs, routing, strict=True))
     return Ordering(x, links, pairs, back)
+
+
+def _connected(count: int, edges: list[tuple[int, int]]
+               ) -> list[tuple[list[int], list[int]]]:
+    """The graph's connected pieces, each (its vertices, its edges' indices), in the
+    order of their first vertex. igraph 1.0's Sugiyama layout crashes (a segmentation
+    fault) on some graphs of several pieces, a team's net laid out as one block."""
+    parent = list(range(count))
+
+    def find(v: int) -> int:
+        while parent[v] != v:
+            parent[v] = parent[parent[v]]
+            v = parent[v]
+        return v
+
+    for u, v in edges:
+        parent[find(u)] = find(v)
+    pieces: dict[int, tuple[list[int], list[int]]] = {}
+    for v in range(count):
+        pieces.setdefault(find(v), ([], []))[0].append(v)
+    for k, (u, _) in enumerate(edges):
+        pieces[find(u)][1].append(k)
+    return list(pieces.values())
+
+
+def _sugiyama(layers: list[int], edges: list[tuple[int, int]]) -> tuple[Any, Any]:
+    """igraph's Sugiyama order of one piece: its vertices' coordinates, its edges' routes.
+
+    igraph's C core directly: Graph() imports numpy (0.1 s of every compile) only to
+    ask whether the edges are an array; Graph.layout_sugiyama calls the same method
+    with these arguments (hgap 1, vgap 1, no weights) and wraps it in a Layout."""
+    base = _igraph().GraphBase
+    return base._layout_sugiyama(base(len(layers), edges, True), layers, None, 1, 1, SWEEPS)
 
 
 @cache
