@@ -25,7 +25,7 @@ from util import ROOT, run_gkdsl
 
 from gkdsl.compile.emit import Format, render
 from gkdsl.compile.layout.engine import layout
-from gkdsl.compile.pipeline import compile_spec
+from gkdsl.compile.pipeline import ANALYSE, compile_spec
 from gkdsl.net.model import Arc, Kind, Net, Place, Transition
 from gkdsl.net.pnml.read import read_pnml
 
@@ -113,6 +113,23 @@ def test_layout_is_a_function_of_the_net() -> None:
     assert render(layout(net), Format.PIPE) == render(net, Format.PIPE)
 
 
+def test_layout_changes_only_positions_name_offsets_and_arc_points() -> None:
+    """engine.py makes each node anew with its constructor: no other field may be lost."""
+    from dataclasses import replace
+
+    net = compile_spec(ROOT / "specs" / "team.gk", passes=ANALYSE).net
+    assert net is not None
+    laid = layout(net)
+
+    def bare(n: Place | Transition) -> Place | Transition:
+        return replace(n, position=None, label_offset=(0.0, 0.0))
+
+    assert [bare(n) for n in (*laid.places, *laid.transitions)] == \
+        [bare(n) for n in (*net.places, *net.transitions)]
+    assert [replace(a, points=()) for a in laid.arcs] == [replace(a, points=()) for a in net.arcs]
+    assert all(n.position is not None for n in (*laid.places, *laid.transitions))
+
+
 # small ones: the measures compare every pair of segments
 @pytest.mark.parametrize("model", ["Philosophers-PT-000010", "DoubleExponent-PT-001",
                                    "ERK-PT-000001"])
@@ -124,3 +141,37 @@ def test_a_net_from_elsewhere_is_laid_out_readably(model: str, tmp_path: Path) -
     drawn = read_pipe(path)
     assert arcs_over_nodes(drawn) == 0 and overlapping_arcs(drawn) == 0
     assert overlapping_labels(drawn) == 0
+
+
+# -- a team: each robot's plan in a band of rows of its own -------------------------
+
+def _robot_of(label: str, robots: set[str]) -> str:
+    """The robot a label names (task.R.N, action.R.N, predicate.[NOT_]R.N, R.Task...), or ""."""
+    for kind in ("predicate.NOT_", "predicate.", "action.", "task."):
+        if label.startswith(kind):
+            label = label[len(kind):]
+            break
+    head, _, tail = label.partition(".")
+    return head if head in robots and tail else ""
+
+
+@pytest.mark.parametrize("spec", ["specs/team.gk", "tests/data/team/duo.gk"])
+def test_each_robot_stands_in_rows_of_its_own(spec: str, tmp_path: Path) -> None:
+    result = run_gkdsl("compile", spec, "-o", tmp_path, "--format", "pipe")
+    assert result.returncode == 0, result.stderr
+    (path,) = tmp_path.glob("*.pipe.xml")
+    nodes = [(el.find("name/value").text or "",  # type: ignore[union-attr]
+              float(el.find("graphics/position").get("y", "nan")))  # type: ignore[union-attr]
+             for el in ET.parse(path).getroot().iter() if el.tag in ("place", "transition")]
+    robots = {label.split(".")[1] for label, _ in nodes
+              if label.startswith("task.") and label.count(".") >= 2}
+    assert len(robots) >= 2
+    spans: dict[str, tuple[float, float]] = {}
+    for label, y in nodes:
+        who = _robot_of(label, robots)
+        low, high = spans.get(who, (y, y))
+        spans[who] = (min(low, y), max(high, y + 30.0))  # a node is 30 px tall
+    ordered = sorted((span, who) for who, span in spans.items() if who)
+    for (a, first), (b, second) in zip(ordered, ordered[1:], strict=False):
+        assert a[1] <= b[0], f"{first} {a} and {second} {b} share rows"
+    assert spans[""][1] <= ordered[0][0][0], "the world's band is not above the robots'"

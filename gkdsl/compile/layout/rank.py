@@ -13,7 +13,8 @@ Predicate places are then put where their test arcs stay short: each pair X /
 NOT_X on one row of its own between the skeleton rows, at the median row of
 the transitions that use it. Events, whose only neighbours are predicates,
 go just below their predicates. A net read from a file without gkdsl's layers
-has no predicates: its ranking is the plain longest-path one.
+has no predicates: its ranking is the plain longest-path one. Of a team, the
+world's rows come first, then each robot's (owner.py), so no row holds two robots.
 
 Everything is one pass over the arcs and a sort per row: linear in the net.
 """
@@ -22,7 +23,11 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+from gkdsl.compile.layout.geometry import SIZE, label_width
+from gkdsl.compile.layout.owner import Owners
 from gkdsl.net.model import Layer, Net
+
+WRAP = 1500.0  # px: a plan-less net's predicates wrap into rows about this wide
 
 
 def is_predicate(net: Net, node_id: str) -> bool:
@@ -87,7 +92,7 @@ def _median(values: list[int]) -> int:
     return ordered[(len(ordered) - 1) // 2]
 
 
-def ranks(net: Net) -> tuple[dict[str, int], set[tuple[str, str]]]:
+def ranks(net: Net, who: Owners) -> tuple[dict[str, int], set[tuple[str, str]]]:
     """Each node's row, from 0 at the top, and the skeleton's back arcs."""
     every = [*(p.id for p in net.places), *(t.id for t in net.transitions)]
     predicates = {n for n in every if is_predicate(net, n)}
@@ -108,9 +113,15 @@ def ranks(net: Net) -> tuple[dict[str, int], set[tuple[str, str]]]:
     _place_predicates(net, predicates, neighbours, rank)
     for n in satellites:
         rank[n] = _median([rank[m] for m in neighbours[n]]) + 1
-    used = sorted(set(rank.values()))
-    compact = {r: i for i, r in enumerate(used)}
-    return {n: compact[rank[n]] for n in every}, back
+    return _stacked(every, rank, who.group), back
+
+
+def _stacked(every: list[str], rank: dict[str, int], group: dict[str, int]) -> dict[str, int]:
+    """Rows numbered from 0 without gaps; of a team, the world's rows first, then
+    each robot's, so that each robot's plan stands in a band of its own."""
+    used = sorted({(group[n], r) for n, r in rank.items()})
+    compact = {gr: i for i, gr in enumerate(used)}
+    return {n: compact[(group[n], rank[n])] for n in every}
 
 
 def _place_predicates(net: Net, predicates: set[str], neighbours: dict[str, list[str]],
@@ -123,7 +134,21 @@ def _place_predicates(net: Net, predicates: set[str], neighbours: dict[str, list
             key = pair_key(net, p.id)
             members[key].append(p.id)
             users[key].extend(rank[m] for m in neighbours[p.id] if m in rank)
+    wrap = _wrapped(members) if not any(users.values()) else {}
     for key, ids in members.items():
-        row = _median(users[key]) + 1 if users[key] else 1
+        row = _median(users[key]) + 1 if users[key] else wrap.get(key, 1)
         for pid in ids:
             rank[pid] = row
+
+
+def _wrapped(members: dict[str, list[str]]) -> dict[str, int]:
+    """Of a net with no plan (the environment layer): the predicate pairs in rows of
+    about WRAP px, in net order, each row with its events under it (odd rows)."""
+    row, width, out = 1, 0.0, {}
+    for key, ids in members.items():
+        wide = sum(SIZE + label_width(pid) + 2 * SIZE for pid in ids)
+        if width and width + wide > WRAP:
+            row, width = row + 4, 0.0
+        out[key] = row
+        width += wide
+    return out
