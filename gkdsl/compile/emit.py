@@ -1,5 +1,9 @@
-"""Pass 7: net -> text: dot and SVG through jinja2 templates, the two PNML files
-(the large ones) by plain Python in xmltext.py, which escapes each string once.
+"""Pass 7: net -> text, through jinja2 templates (one per output format).
+
+The two PNML templates run without autoescape: they print a view of the net
+(xmlview.py) whose every value is already escaped, each distinct string once,
+because escaping value by value in the template cost more than the layout on a
+large net. The SVG template escapes as it goes (its values are few).
 
 Output depends only on the net: nodes in net order, numbers in Python's
 shortest round-trip form, no dates or paths of the machine. So output is
@@ -14,7 +18,7 @@ from functools import cache
 from typing import TYPE_CHECKING
 
 from gkdsl.compile.svg import picture
-from gkdsl.compile.xmltext import iso, legal, num, pipe
+from gkdsl.compile.xmlview import legal, num, view
 from gkdsl.net.model import Layer, Net, Place, Transition
 
 if TYPE_CHECKING:  # jinja2 is imported when a net is rendered, not when `compile` registers
@@ -75,4 +79,5 @@ def render(net: Net, fmt: Format) -> str:
         return _env().get_template("net.dot.j2").render(net=net, clusters=_clusters(net))
     if fmt is Format.SVG:
         return _xml_env().get_template("svg.j2").render(picture=picture(net))
-    return pipe(net) if fmt is Format.PIPE else iso(net)
+    name = "pipe.xml.j2" if fmt is Format.PIPE else "pnml.xml.j2"
+    return _env().get_template(name).render(net=view(net))
