@@ -7,8 +7,8 @@ template's loop unpacks each row into names (``for id, label, x, y ... in``)
 instead of looking up attributes through jinja2, a call per field. On a net
 of 1,000 actions autoescaping cost more than the whole layout: 400,000 calls
 of markupsafe's escape, each making a Markup, while most strings are a node's
-id written once per arc that touches it. Here each distinct string is escaped once (:class:`Escaper`) and
-each coordinate formatted once (:func:`num`).
+id written once per arc that touches it. Here each distinct string is escaped
+once (:class:`Escaper`) and each coordinate formatted once (:func:`num`).
 
 The escapes are markupsafe's (``&amp; &lt; &gt; &#34; &#39;``), so the text is
 what the autoescaped templates wrote, byte for byte; a character XML 1.0 forbids
