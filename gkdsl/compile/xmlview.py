@@ -178,13 +178,15 @@ def _origin(origin: Origin | None) -> str:
 
 
 def _place(p: Place, e: Escaper) -> PlaceView:
-    return PlaceView(e(p.id), e(p.label), *_position(p), *_offset(p), p.initial, p.capacity,
+    (x, y), (ox, oy, moved) = _position(p), _offset(p)
+    return PlaceView(e(p.id), e(p.label), x, y, ox, oy, moved, p.initial, p.capacity,
                      e(p.layer.value), _origin(p.origin))
 
 
 def _transition(t: Transition, e: Escaper, inputs: dict[str, list[Arc]]) -> TransitionView:
     choice = (e(t.decision[0]), e(t.decision[1])) if t.decision else None
-    return TransitionView(e(t.id), e(t.label), *_position(t), *_offset(t), num(t.rate),
+    (x, y), (ox, oy, moved) = _position(t), _offset(t)
+    return TransitionView(e(t.id), e(t.label), x, y, ox, oy, moved, num(t.rate),
                           e(_pipe_rate(t, inputs)), t.immediate, t.priority, e(t.kind.value),
                           e(t.server.value), e(t.layer.value), _origin(t.origin), choice)
 
