@@ -1,11 +1,13 @@
-"""``gkdsl sweep`` on the goalkeeper at --jobs 1, --jobs 2 and on a local Dask cluster.
+"""``gkdsl sweep`` at --jobs 1, --jobs 2 and on a local Dask cluster.
 
-Run by hand: ``python benchmarks/bench_fanout.py [--rounds 3] [--workers 2]``
+Run by hand: ``python benchmarks/bench_fanout.py [--rounds 3] [--workers 2] [--team]``
 (needs the dask extra).
 
 The sweep is the paper's Fig. 7 as generated/experiments runs it: 11 weights of
 KickOrCatch in the Leave Goal task, each measured exactly and by 2,000 simulated
-runs. Each round runs the whole command once per configuration, in rotating order,
+runs. With ``--team``: specs/team.gk's Ball Interception (10,656 markings), 5
+weights of the defender's PassOrClear, each exact and by 500 simulated runs.
+Each round runs the whole command once per configuration, in rotating order,
 as a fresh process; the cluster (``distributed.LocalCluster`` with ``--workers``
 worker processes of one thread) is started once, before the rounds, and its
 start-up is not timed. Prints the median wall time of each configuration, the
@@ -26,12 +28,15 @@ ROOT = Path(__file__).resolve().parents[1]
 SWEEP = ["sweep", "specs/goalkeeper.gk", "--root", "LeaveGoal", "--choice", "KickOrCatch",
          "--option", "T1", "--weights", "0:1:0.1", "--runs", "2000", "--seed", "7",
          "--horizon", "300", "--measure", "P(ever BallInGoal)"]
+TEAM_SWEEP = ["sweep", "specs/team.gk", "--root", "Keeper.BallInterception", "--choice",
+              "Back.PassOrClear", "--option", "PassBack", "--weights", "0:1:0.25", "--runs",
+              "500", "--seed", "7", "--horizon", "300", "--measure", "P(ever BallInGoal)"]
 
 
-def _run(extra: list[str]) -> tuple[float, str]:
+def _run(sweep: list[str], extra: list[str]) -> tuple[float, str]:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     start = time.perf_counter()
-    done = subprocess.run([sys.executable, "-m", "gkdsl", *SWEEP, *extra], cwd=ROOT, env=env,
+    done = subprocess.run([sys.executable, "-m", "gkdsl", *sweep, *extra], cwd=ROOT, env=env,
                           capture_output=True, text=True, check=True)
     return time.perf_counter() - start, done.stdout
 
@@ -40,7 +45,9 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--team", action="store_true", help="sweep the team spec instead")
     args = ap.parse_args()
+    sweep = TEAM_SWEEP if args.team else SWEEP
     from distributed import LocalCluster
 
     # the cluster (its scheduler here, its workers in their processes) unpickles
@@ -58,7 +65,7 @@ def main() -> int:
         names = list(configs)
         for r in range(args.rounds):
             for name in names[r % len(names):] + names[:r % len(names)]:
-                seconds, out = _run(configs[name])
+                seconds, out = _run(sweep, configs[name])
                 times[name].append(seconds)
                 outputs[name].add(out)
                 print(f"round {r + 1}: {name}: {seconds:.2f} s", flush=True)

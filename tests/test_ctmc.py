@@ -395,6 +395,22 @@ def test_transient_times_in_any_order(ajmone: SteadyState) -> None:
     np.testing.assert_allclose(forward, backward[::-1], atol=1e-13)
 
 
+def test_transient_digits_do_not_depend_on_numpy_global_generator() -> None:
+    """scipy's expm_multiply estimates norms with random vectors from numpy's global
+    generator: a sweep's point computed in another worker gave other last digits.
+    The answer is the same whatever that generator's state, which is left alone."""
+    chain = tangible_chain(gspn(looped_ring(60, 3)))  # 1,891 tangible markings
+    np.random.seed(1)
+    first = transient(chain, [40.0])
+    np.random.seed(2)
+    np.random.random(17)
+    state = np.random.get_state()
+    second = transient(chain, [40.0])
+    np.testing.assert_array_equal(first, second)
+    after = np.random.get_state()
+    assert after[1].tolist() == state[1].tolist() and after[2] == state[2]
+
+
 def test_probability_at_closed_form() -> None:
     chain = tangible_chain(gspn(two_ends()))
     times = [0.0, 0.1, 1.0]

@@ -103,7 +103,28 @@ def _limit(chain: TangibleChain) -> np.ndarray:
 
 def _uniformised(qt: sp.csc_matrix, current: np.ndarray, dt: float) -> np.ndarray:
     """The distribution ``dt`` after ``current``, by expm_multiply."""
-    return _cleaned(np.asarray(spla.expm_multiply(qt * dt, current), dtype=float), current)
+    return _cleaned(np.asarray(_expm_multiply(qt * dt, current), dtype=float), current)
+
+
+# Any fixed seed will do: it only has to be the same on every call.
+_NORM_SEED = 20181215
+
+
+def _expm_multiply(a: sp.csc_matrix, v: np.ndarray) -> np.ndarray:
+    """scipy's expm_multiply, giving the same digits on every call.
+
+    Its norm estimates (onenormest) draw random sign vectors from numpy's global
+    generator, and the estimates choose how the exponential is split into steps.
+    So the last digits depended on what had run before in the process: a sweep's
+    point computed in another worker process gave other digits (1e-16 apart).
+    The generator is seeded for the call, and the caller's state is restored.
+    """
+    state = np.random.get_state()
+    np.random.seed(_NORM_SEED)
+    try:
+        return np.asarray(spla.expm_multiply(a, v), dtype=float)
+    finally:
+        np.random.set_state(state)
 
 
 def _cleaned(step: np.ndarray, current: np.ndarray) -> np.ndarray:
