@@ -146,6 +146,11 @@ def test_any_flag_value_is_a_gk_error_or_a_result(tmp_path: Path, command: str,
         argv += [flag, value] if data.draw(st.booleans()) else [f"{flag}={value}"]
     status = main(argv)
     out, err = capsys.readouterr()
+    _assert_a_clean_outcome(status, argv, err)
+
+
+def _assert_a_clean_outcome(status: int, argv: list[str], err: str) -> None:
+    """An exit of 0, 1 or 2, never an internal error or a traceback; 2 with a GK code."""
     assert status in (0, 1, 2), (argv, err)
     assert "internal error" not in err and "Traceback" not in err, (argv, err)
     if status == 2:
@@ -171,10 +176,8 @@ def test_fmt_of_any_file_argument_is_a_gk_error_with_a_caret_or_a_result(
     argv = ["fmt", *(["--check"] if data.draw(st.booleans(), label="--check") else []), *files]
     status = main(argv)
     out, err = capsys.readouterr()
-    assert status in (0, 1, 2), (argv, err)
-    assert "internal error" not in err and "Traceback" not in err, (argv, err)
+    _assert_a_clean_outcome(status, argv, err)
     if status == 2:
-        assert "error[GK" in err, (argv, err)
         assert "^" in err, (argv, err)  # under the argument at fault
     else:
         assert {f for f in files if f != "--check"} <= {"copy.gk"}, (argv, out, err)

@@ -97,13 +97,9 @@ def pumping_error(
     pair: tuple[int, int],
 ) -> GkError:
     """GK505 for ``pair`` = (state, covered ancestor), with the firing sequence that pumps."""
-    state, ancestor = pair
-    both = layout.unpack(store[[state, ancestor]]).astype(np.int64)
-    grow = both[0] - both[1]
+    grow, prefix, loop = _covering_path(layout, store, parent, parent_t, pair)
     p = int(np.argmax(grow > 0))
     place = net.places[p]
-    prefix = path_from_parents(parent, parent_t, ancestor)
-    loop = path_from_parents(parent, parent_t, state)[len(prefix) :]
     lead = _sequence([net.transitions[i].label for i in prefix])
     cycle = _sequence([net.transitions[i].label for i in loop])
     message = (
@@ -134,15 +130,11 @@ def near_pumping_note(
     plain net proves nothing once it changes what an inhibitor arc (or a capacity,
     or the immediate-first rule) tests, since the next round may be disabled.
     """
-    state, ancestor = pair
-    both = layout.unpack(store[[state, ancestor]]).astype(np.int64)
-    grow = both[0] - both[1]
+    grow, prefix, loop = _covering_path(layout, store, parent, parent_t, pair)
     changed = np.flatnonzero((grow != 0) & sensitive)
     if not changed.size or not (grow > 0).any():
         return None
     p = int(np.argmax(grow > 0))
-    prefix = path_from_parents(parent, parent_t, ancestor)
-    loop = path_from_parents(parent, parent_t, state)[len(prefix) :]
     cycle = _sequence([net.transitions[i].label for i in loop])
     lead = _sequence([net.transitions[i].label for i in prefix])
     tested = ", ".join(f"'{net.places[q].label}' ({_tested_by(net, int(q))})"
@@ -151,6 +143,18 @@ def near_pumping_note(
     return (f"the net may be unbounded: {after}firing {cycle} adds {int(grow[p])} token(s) to "
             f"'{net.places[p].label}', but it changes {tested}, so repeating it is no "
             "proof (with inhibitor arcs boundedness cannot be decided in general)")
+
+
+def _covering_path(layout: Layout, store: np.ndarray, parent: np.ndarray,
+                   parent_t: np.ndarray, pair: tuple[int, int]
+                   ) -> tuple[np.ndarray, list[int], list[int]]:
+    """For ``pair`` = (state, covered ancestor): the tokens the loop adds to each
+    place, the firings from the initial marking to the ancestor, and the loop's."""
+    state, ancestor = pair
+    both = layout.unpack(store[[state, ancestor]]).astype(np.int64)
+    prefix = path_from_parents(parent, parent_t, ancestor)
+    loop = path_from_parents(parent, parent_t, state)[len(prefix) :]
+    return both[0] - both[1], prefix, loop
 
 
 def _tested_by(net: Net, place: int) -> str:
